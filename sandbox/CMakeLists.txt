@@ -1,0 +1,18 @@
+# The sandbox: launch chain, limits, seccomp, verdicts, safe result reading, uploads.
+pkg_check_modules(SECCOMP REQUIRED IMPORTED_TARGET libseccomp)
+find_package(LibArchive REQUIRED)
+
+add_library(glgrade_sandbox STATIC
+  cgroups.cpp
+  chain.cpp
+  launcher.cpp
+  mounts.cpp
+  namespaces.cpp
+  rlimits.cpp
+  seccomp.cpp
+  verdict.cpp
+)
+# The repository root, so that includes read "sandbox/..." and "harness/protocol/...".
+target_include_directories(glgrade_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(glgrade_sandbox PUBLIC PkgConfig::SECCOMP LibArchive::LibArchive
+                      Threads::Threads)

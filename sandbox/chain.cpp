@@ -1,0 +1,132 @@
+#include "sandbox/chain.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <mutex>
+
+#include "sandbox/launch.h"
+#include "sandbox/mounts.h"
+#include "sandbox/namespaces.h"
+#include "sandbox/seccomp.h"
+
+namespace glgrade::sandbox {
+
+uid_t slot_uid(int slot) { return kSlotUidBase + static_cast<uid_t>(slot); }
+
+std::vector<std::string> box_environment(const std::vector<std::string>& env) {
+  std::vector<std::string> out;
+  auto has = [&](const char* key) {
+    std::string k = std::string(key) + "=";
+    return std::any_of(out.begin(), out.end(), [&](const std::string& e) { return e.rfind(k, 0) == 0; });
+  };
+  for (const std::string& e : env) {
+    if (e.rfind("MESA_SHADER_CACHE_DISABLE=", 0) == 0) continue;
+    out.push_back(e);
+  }
+  // A shader cache would be written to HOME and shared between runs: off, always.
+  out.emplace_back("MESA_SHADER_CACHE_DISABLE=true");
+  if (!has("HOME")) out.emplace_back(std::string("HOME=") + kBoxHome);
+  if (!has("TMPDIR")) out.emplace_back(std::string("TMPDIR=") + kBoxTmp);
+  if (!has("PATH")) out.emplace_back("PATH=/usr/bin:/bin");
+  // llvmpipe starts 2N+2 threads for N render threads; Limits::processes leaves room for N = 2.
+  if (!has("LP_NUM_THREADS")) out.emplace_back("LP_NUM_THREADS=2");
+  // glibc reserves 64 MiB of address space per arena and thread: few arenas keep llvmpipe's
+  // threads within an address-space limit (see docs/sandbox.md).
+  if (!has("MALLOC_ARENA_MAX")) out.emplace_back("MALLOC_ARENA_MAX=2");
+  return out;
+}
+
+std::string bwrap_command(const Spec& spec, int seccomp_fd, std::vector<std::string>* a) {
+  a->clear();
+  a->emplace_back(kBwrap);
+  append_namespace_args(a);
+  if (std::string err = append_mount_args(spec, a); !err.empty()) return err;
+  if (!valid_box_path(spec.cwd)) return "invalid working directory: " + spec.cwd;
+  a->insert(a->end(), {"--chdir", spec.cwd, "--seccomp", std::to_string(seccomp_fd), "--"});
+  if (spec.argv.empty()) return "empty argv";
+  a->insert(a->end(), spec.argv.begin(), spec.argv.end());
+  return {};
+}
+
+Prepared prepare_unsafe(const Spec& spec) {
+  Prepared p;
+  p.sandboxed = false;
+  if (spec.argv.empty() || spec.argv[0].empty() || spec.argv[0][0] != '/') {
+    p.setup_error = "argv[0] must be an absolute path";
+    return p;
+  }
+  p.exec_path = spec.argv[0];
+  p.argv = spec.argv;
+  p.env = spec.env;
+  p.memory_accounting = "rlimit";
+  // Root is exempt from RLIMIT_NPROC anyway; for a student's own account it is their budget.
+  p.rlimits = plan_rlimits(spec.limits, /*address_space=*/true, /*nproc=*/::geteuid() != 0);
+  return p;
+}
+
+Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
+  Prepared p;
+  p.sandboxed = true;
+  if (std::string why = check_available(); !why.empty()) {
+    p.setup_error = "sandbox unavailable: " + why;
+    return p;
+  }
+  if (policy.slot < 0 || policy.slot >= kMaxSlots) {
+    p.setup_error = "slot out of range: " + std::to_string(policy.slot);
+    return p;
+  }
+  int seccomp_target = 2;
+  for (const Channel& c : spec.outputs) seccomp_target = std::max(seccomp_target, c.child_fd);
+  ++seccomp_target;
+  if (std::string err = bwrap_command(spec, seccomp_target, &p.argv); !err.empty()) {
+    p.setup_error = err;
+    return p;
+  }
+  std::string err;
+  int fd = seccomp_program_fd(&err);
+  if (fd < 0) {
+    p.setup_error = err;
+    return p;
+  }
+  p.extra_fds.emplace_back(fd, seccomp_target);
+  p.exec_path = kBwrap;
+  p.env = box_environment(spec.env);
+  p.switch_uid = true;
+  p.uid = slot_uid(policy.slot);
+  p.gid = static_cast<gid_t>(p.uid);
+  std::string why_no_cgroup;
+  p.cgroup = Cgroup::create(spec.limits, &why_no_cgroup);
+  p.memory_accounting = p.cgroup ? p.cgroup->kind() : "rlimit";
+  p.rlimits = plan_rlimits(spec.limits, /*address_space=*/!p.cgroup, /*nproc=*/true);
+  return p;
+}
+
+std::string check_available() {
+  static std::once_flag once;
+  static std::string why;
+  std::call_once(once, [] {
+    if (::geteuid() != 0) {
+      why = "the sandbox runs each slot as its own UID and needs root to switch to it (running "
+            "as uid " + std::to_string(::geteuid()) + ")";
+      return;
+    }
+    std::string err;
+    if (seccomp_program(&err).empty()) {
+      why = "cannot build the seccomp filter: " + err;
+      return;
+    }
+    why = probe_namespaces(slot_uid(0), static_cast<gid_t>(slot_uid(0)));
+  });
+  return why;
+}
+
+std::unique_ptr<Process> start(const Spec& spec, const Policy& policy) {
+  Prepared p = policy.isolation == Isolation::unsafe_none ? prepare_unsafe(spec)
+                                                          : prepare_sandboxed(spec, policy);
+  return launch(spec, std::move(p));
+}
+
+Result run(const Spec& spec, const Policy& policy) { return start(spec, policy)->wait(); }
+
+}  // namespace glgrade::sandbox

@@ -1,0 +1,29 @@
+// The launch chain of a sandboxed step:
+//   host (root) --fork--> child: enters the step's cgroups, sets rlimits, drops to the slot's
+//   dedicated UID, sets NO_NEW_PRIVS --execve, environment = the step's only--> bwrap (user, pid,
+//   net... namespaces, mounts) --loads the seccomp program, execs--> the step's argv[0].
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+#include "sandbox/sandbox.h"
+
+namespace glgrade::sandbox {
+
+inline constexpr uid_t kSlotUidBase = 61000;
+inline constexpr int kMaxSlots = 1000;
+
+uid_t slot_uid(int slot);
+
+// The environment of a sandboxed step: Spec::env plus the box's defaults for what it leaves out
+// (HOME, TMPDIR, PATH, LP_NUM_THREADS, MALLOC_ARENA_MAX); MESA_SHADER_CACHE_DISABLE is forced.
+std::vector<std::string> box_environment(const std::vector<std::string>& env);
+
+// The full bwrap command line for a step (argv[0] is bwrap). seccomp_fd is the descriptor
+// number the program will be found at in bwrap.
+std::string bwrap_command(const Spec& spec, int seccomp_fd, std::vector<std::string>* argv);
+
+}  // namespace glgrade::sandbox

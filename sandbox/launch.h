@@ -1,0 +1,38 @@
+// Internal: what the launch chain hands to the launcher (fork, descriptors, wait, accounting).
+#pragma once
+
+#include <sys/types.h>
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sandbox/cgroups.h"
+#include "sandbox/rlimits.h"
+#include "sandbox/sandbox.h"
+
+namespace glgrade::sandbox {
+
+struct Prepared {
+  std::string setup_error;  // non-empty: do not launch, report internal_error
+  std::string exec_path;
+  std::vector<std::string> argv, env;
+  // Host descriptors to place at fixed numbers in the child (seccomp program, bwrap status).
+  // The launcher owns and closes them.
+  std::vector<std::pair<int, int>> extra_fds;
+  bool switch_uid = false;
+  uid_t uid = 0;
+  gid_t gid = 0;
+  bool sandboxed = false;
+  std::unique_ptr<Cgroup> cgroup;
+  std::string memory_accounting;  // "cgroup2", "cgroup1", "rlimit"
+  RlimitPlan rlimits;
+};
+
+Prepared prepare_unsafe(const Spec& spec);
+Prepared prepare_sandboxed(const Spec& spec, const Policy& policy);
+
+std::unique_ptr<Process> launch(const Spec& spec, Prepared prepared);
+
+}  // namespace glgrade::sandbox

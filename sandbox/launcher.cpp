@@ -1,0 +1,370 @@
+// fork/exec of one step, its output pipes, the wall clock and the accounting.
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <grp.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+#include "sandbox/launch.h"
+#include "sandbox/verdict.h"
+
+namespace glgrade::sandbox {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+int pidfd_open(pid_t pid) { return static_cast<int>(::syscall(SYS_pidfd_open, pid, 0)); }
+
+// Everything the child touches after fork, laid out before fork.
+struct ChildArgs {
+  const char* path;
+  char* const* argv;
+  char* const* envp;
+  std::vector<int> src, dst;  // descriptor moves
+  const std::vector<int>* cgroup_fds;
+  const RlimitPlan* rlimits;
+  bool switch_uid;
+  uid_t uid;
+  gid_t gid;
+  pid_t parent;
+  int error_fd;
+};
+
+[[noreturn]] void child_fail(int error_fd, int stage, int err) {
+  int msg[2] = {stage, err};
+  (void)!::write(error_fd, msg, sizeof msg);
+  _exit(127);
+}
+
+// Async-signal-safe only: the host may be multithreaded.
+[[noreturn]] void child_main(const ChildArgs& a) {
+  int err_fd = a.error_fd;
+  ::setpgid(0, 0);
+  for (int fd : *a.cgroup_fds) {
+    if (::write(fd, "0", 1) != 1) child_fail(err_fd, 1, errno);
+  }
+  int high = 3;
+  for (int d : a.dst) high = std::max(high, d + 1);
+  for (int s : a.src) high = std::max(high, s + 1);
+  high = std::max(high, err_fd + 1);
+  int tmp[64];
+  size_t n = a.src.size();
+  for (size_t i = 0; i < n; ++i) {
+    tmp[i] = ::fcntl(a.src[i], F_DUPFD_CLOEXEC, high);
+    if (tmp[i] < 0) child_fail(err_fd, 2, errno);
+  }
+  int err_tmp = ::fcntl(err_fd, F_DUPFD_CLOEXEC, high);
+  if (err_tmp < 0) child_fail(err_fd, 2, errno);
+  err_fd = err_tmp;
+  int max_dst = 2;
+  for (size_t i = 0; i < n; ++i) {
+    if (::dup2(tmp[i], a.dst[i]) < 0) child_fail(err_fd, 3, errno);
+    max_dst = std::max(max_dst, a.dst[i]);
+  }
+  if (::dup3(err_fd, max_dst + 1, O_CLOEXEC) < 0) child_fail(err_fd, 3, errno);
+  err_fd = max_dst + 1;
+  ::syscall(SYS_close_range, max_dst + 2, ~0u, 0);
+
+  sigset_t all;
+  sigemptyset(&all);
+  ::sigprocmask(SIG_SETMASK, &all, nullptr);
+  struct sigaction dfl {};
+  dfl.sa_handler = SIG_DFL;
+  for (int s = 1; s < NSIG; ++s) ::sigaction(s, &dfl, nullptr);
+
+  if (int e = apply_rlimits(*a.rlimits)) child_fail(err_fd, 4, e);
+  if (a.switch_uid) {
+    if (::setgroups(0, nullptr) != 0) child_fail(err_fd, 5, errno);
+    if (::setresgid(a.gid, a.gid, a.gid) != 0) child_fail(err_fd, 5, errno);
+    if (::setresuid(a.uid, a.uid, a.uid) != 0) child_fail(err_fd, 5, errno);
+  }
+  if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) child_fail(err_fd, 6, errno);
+  // After the UID change, which clears it; the host dying takes the step with it.
+  if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) child_fail(err_fd, 6, errno);
+  if (::getppid() != a.parent) _exit(127);
+  ::execve(a.path, a.argv, a.envp);
+  child_fail(err_fd, 7, errno);
+}
+
+const char* stage_name(int stage) {
+  switch (stage) {
+    case 1: return "entering the cgroup";
+    case 2:
+    case 3: return "setting up descriptors";
+    case 4: return "setting rlimits";
+    case 5: return "switching to the slot UID";
+    case 6: return "prctl";
+    case 7: return "exec";
+  }
+  return "launch";
+}
+
+std::vector<char*> c_strings(std::vector<std::string>& v) {
+  std::vector<char*> out;
+  for (auto& s : v) out.push_back(s.data());
+  out.push_back(nullptr);
+  return out;
+}
+
+class ProcessImpl final : public Process {
+ public:
+  ProcessImpl(const Spec& spec, Prepared prep) : spec_(spec), prep_(std::move(prep)) {
+    if (prep_.setup_error.empty()) start();
+    for (auto& [fd, target] : prep_.extra_fds) ::close(fd);
+  }
+  ~ProcessImpl() override {
+    if (pid_ > 0 && !reaped_) {
+      kill_tree();
+      int status;
+      ::waitpid(pid_, &status, 0);
+    }
+    for (int fd : out_fds_) if (fd >= 0) ::close(fd);
+    if (stdin_fd_ >= 0) ::close(stdin_fd_);
+    if (pidfd_ >= 0) ::close(pidfd_);
+  }
+
+  int stdin_fd() override { return stdin_fd_; }
+
+  Result wait() override {
+    Observation o;
+    o.limits = spec_.limits;
+    o.exit_code_encodes_signal = prep_.sandboxed;
+    o.memory_rlimit_only = prep_.memory_accounting == "rlimit";
+    Result r;
+    r.memory_accounting = prep_.memory_accounting;
+    r.isolation = prep_.sandboxed ? "bubblewrap+seccomp" : "none (UNSAFE)";
+    r.outputs.resize(spec_.outputs.size());
+    o.setup_error = prep_.setup_error;
+    if (o.setup_error.empty() && !waited_) collect(o, r);
+    waited_ = true;
+    Classified c = classify(o);
+    r.verdict = c.verdict;
+    r.exit_code = c.exit_code;
+    r.signal = c.signal;
+    r.detail = c.detail;
+    r.cpu_seconds = o.cpu_seconds;
+    r.wall_seconds = o.wall_seconds;
+    r.peak_memory_bytes = o.peak_memory_bytes;
+    r.outputs = std::move(outputs_);
+    r.outputs.resize(spec_.outputs.size());
+    return r;
+  }
+
+ private:
+  void start() {
+    std::vector<int> src, dst;
+    std::vector<int> child_ends;
+    auto fail = [&](const std::string& what) {
+      prep_.setup_error = what + ": " + std::strerror(errno);
+      for (int fd : child_ends) ::close(fd);
+    };
+    if (spec_.outputs.size() > 48) {
+      prep_.setup_error = "too many output channels";
+      return;
+    }
+    int in[2];
+    if (spec_.stdin_pipe) {
+      if (::pipe2(in, O_CLOEXEC) != 0) return fail("pipe");
+      stdin_fd_ = in[1];
+      child_ends.push_back(in[0]);
+    } else {
+      in[0] = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+      if (in[0] < 0) return fail("/dev/null");
+      child_ends.push_back(in[0]);
+    }
+    src.push_back(in[0]);
+    dst.push_back(0);
+    for (const Channel& ch : spec_.outputs) {
+      int p[2];
+      if (::pipe2(p, O_CLOEXEC | O_NONBLOCK) != 0) return fail("pipe");
+      // The child's end blocks: a program must not see EAGAIN on its stdout.
+      ::fcntl(p[1], F_SETFL, 0);
+      out_fds_.push_back(p[0]);
+      child_ends.push_back(p[1]);
+      src.push_back(p[1]);
+      dst.push_back(ch.child_fd);
+    }
+    for (auto& [fd, target] : prep_.extra_fds) {
+      src.push_back(fd);
+      dst.push_back(target);
+    }
+    int err[2];
+    if (::pipe2(err, O_CLOEXEC) != 0) return fail("pipe");
+
+    auto argv = c_strings(prep_.argv);
+    auto envp = c_strings(prep_.env);
+    static const std::vector<int> no_fds;
+    ChildArgs a{prep_.exec_path.c_str(),
+                argv.data(),
+                envp.data(),
+                src,
+                dst,
+                prep_.cgroup ? &prep_.cgroup->procs_fds() : &no_fds,
+                &prep_.rlimits,
+                prep_.switch_uid,
+                prep_.uid,
+                prep_.gid,
+                ::getpid(),
+                err[1]};
+    start_ = Clock::now();
+    pid_ = ::fork();
+    if (pid_ == 0) child_main(a);
+    ::close(err[1]);
+    for (int fd : child_ends) ::close(fd);
+    if (pid_ < 0) {
+      ::close(err[0]);
+      prep_.setup_error = std::string("fork: ") + std::strerror(errno);
+      return;
+    }
+    pidfd_ = pidfd_open(pid_);
+    int msg[2];
+    ssize_t got;
+    do got = ::read(err[0], msg, sizeof msg);
+    while (got < 0 && errno == EINTR);
+    ::close(err[0]);
+    if (got == sizeof msg) {
+      prep_.setup_error = std::string("launch failed while ") + stage_name(msg[0]) + ": " +
+                          std::strerror(msg[1]);
+      int status;
+      ::waitpid(pid_, &status, 0);
+      reaped_ = true;
+    }
+  }
+
+  void kill_tree() {
+    if (pid_ <= 0 || reaped_) return;
+    ::kill(-pid_, SIGKILL);
+    ::kill(pid_, SIGKILL);
+    if (prep_.cgroup) prep_.cgroup->kill_all();
+  }
+
+  // Reads what is available on channel i; false at EOF.
+  bool drain(size_t i, Observation& o) {
+    char buf[65536];
+    for (;;) {
+      ssize_t n = ::read(out_fds_[i], buf, sizeof buf);
+      if (n > 0) {
+        Output& out = outputs_[i];
+        size_t cap = spec_.outputs[i].cap_bytes;
+        size_t keep = std::min(static_cast<size_t>(n), cap - std::min(cap, out.data.size()));
+        out.data.append(buf, keep);
+        if (keep < static_cast<size_t>(n) && !out.truncated) {
+          out.truncated = true;
+          if (o.truncated_channel < 0) o.truncated_channel = spec_.outputs[i].child_fd;
+          if (!reaped_ && o.host_kill == HostKill::none) {
+            o.host_kill = HostKill::output_cap;
+            kill_tree();
+          }
+        }
+        continue;
+      }
+      if (n == 0) return false;
+      if (errno == EINTR) continue;
+      return errno == EAGAIN || errno == EWOULDBLOCK;
+    }
+  }
+
+  void collect(Observation& o, Result& r) {
+    outputs_.resize(spec_.outputs.size());
+    const auto deadline = start_ + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(spec_.limits.wall_seconds));
+    Clock::time_point drain_deadline{};
+    rusage ru{};
+    int status = 0;
+    for (;;) {
+      auto now = Clock::now();
+      if (!reaped_ && now >= deadline && o.host_kill == HostKill::none) {
+        o.host_kill = HostKill::wall_time;
+        kill_tree();
+      }
+      std::vector<pollfd> pfds;
+      std::vector<size_t> which;
+      for (size_t i = 0; i < out_fds_.size(); ++i) {
+        if (out_fds_[i] < 0) continue;
+        pfds.push_back({out_fds_[i], POLLIN, 0});
+        which.push_back(i);
+      }
+      if (!reaped_) pfds.push_back({pidfd_, POLLIN, 0});
+      if (reaped_ && (pfds.empty() || now >= drain_deadline)) break;
+      int timeout = 100;
+      if (!reaped_) {
+        auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
+        timeout = static_cast<int>(std::clamp<long long>(left, 1, 100));
+      }
+      int n = ::poll(pfds.data(), pfds.size(), timeout);
+      if (n < 0 && errno != EINTR) break;
+      for (size_t k = 0; k < which.size(); ++k) {
+        if (pfds[k].revents == 0) continue;
+        if (!drain(which[k], o)) {
+          ::close(out_fds_[which[k]]);
+          out_fds_[which[k]] = -1;
+        }
+      }
+      if (!reaped_ && prep_.cgroup && o.host_kill == HostKill::none) {
+        double cpu = prep_.cgroup->cpu_seconds();
+        if (cpu > spec_.limits.cpu_seconds) {
+          o.host_kill = HostKill::cpu_time;
+          kill_tree();
+        }
+      }
+      if (!reaped_) {
+        pid_t w = ::wait4(pid_, &status, WNOHANG, &ru);
+        if (w == pid_) {
+          reaped_ = true;
+          o.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+          // Whatever is left of the tree (daemonised grandchildren) goes too; their pipes then
+          // reach EOF, but a stuck writer must not hold the host forever.
+          ::kill(-pid_, SIGKILL);
+          if (prep_.cgroup) prep_.cgroup->kill_all();
+          drain_deadline = Clock::now() + std::chrono::milliseconds(500);
+        }
+      }
+    }
+    if (!reaped_) {
+      kill_tree();
+      ::wait4(pid_, &status, 0, &ru);
+      reaped_ = true;
+      o.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    }
+    o.exited = WIFEXITED(status);
+    o.exit_code = o.exited ? WEXITSTATUS(status) : -1;
+    o.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    double ru_cpu = ru.ru_utime.tv_sec + ru.ru_utime.tv_usec / 1e6 + ru.ru_stime.tv_sec +
+                    ru.ru_stime.tv_usec / 1e6;
+    o.cpu_seconds = ru_cpu;
+    o.peak_memory_bytes = static_cast<uint64_t>(ru.ru_maxrss) * 1024;
+    if (prep_.cgroup) {
+      o.cpu_seconds = std::max(ru_cpu, prep_.cgroup->cpu_seconds());
+      if (uint64_t peak = prep_.cgroup->peak_memory()) o.peak_memory_bytes = peak;
+      o.oom_kills = prep_.cgroup->oom_kills();
+      r.peak_tasks = prep_.cgroup->peak_tasks();
+    }
+  }
+
+  Spec spec_;
+  Prepared prep_;
+  pid_t pid_ = -1;
+  int pidfd_ = -1;
+  bool reaped_ = false, waited_ = false;
+  int stdin_fd_ = -1;
+  std::vector<int> out_fds_;
+  std::vector<Output> outputs_;
+  Clock::time_point start_ = Clock::now();
+};
+
+}  // namespace
+
+std::unique_ptr<Process> launch(const Spec& spec, Prepared prepared) {
+  return std::make_unique<ProcessImpl>(spec, std::move(prepared));
+}
+
+}  // namespace glgrade::sandbox

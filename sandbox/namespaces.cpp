@@ -1,0 +1,68 @@
+#include "sandbox/namespaces.h"
+
+#include <fcntl.h>
+#include <grp.h>
+#include <sys/prctl.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+namespace glgrade::sandbox {
+
+void append_namespace_args(std::vector<std::string>* a) {
+  // --unshare-all only *tries* the user namespace; ask for it outright so that a machine without
+  // one fails instead of quietly running without it.
+  for (const char* x : {"--unshare-all", "--unshare-user", "--disable-userns", "--die-with-parent",
+                        "--new-session", "--hostname", "box", "--cap-drop", "ALL"}) {
+    a->emplace_back(x);
+  }
+}
+
+std::string probe_namespaces(uid_t uid, gid_t gid) {
+  if (::access(kBwrap, X_OK) != 0) return std::string(kBwrap) + " is missing (apt install bubblewrap)";
+  int err[2];
+  if (::pipe2(err, O_CLOEXEC) != 0) return "pipe failed";
+  pid_t pid = ::fork();
+  if (pid == 0) {
+    int devnull = ::open("/dev/null", O_RDWR);
+    ::dup2(devnull, 0);
+    ::dup2(devnull, 1);
+    ::dup2(err[1], 2);
+    ::syscall(SYS_close_range, 3, ~0u, 0);
+    if (getuid() == 0 && uid != 0) {
+      if (::setgroups(0, nullptr) || ::setresgid(gid, gid, gid) || ::setresuid(uid, uid, uid)) {
+        _exit(126);
+      }
+    }
+    ::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0);
+    const char* argv[] = {kBwrap, "--unshare-all", "--unshare-user", "--disable-userns",
+                          "--die-with-parent", "--new-session", "--ro-bind", "/usr", "/usr",
+                          "--symlink", "usr/lib", "/lib", "--symlink", "usr/lib64", "/lib64",
+                          "--proc", "/proc", "--dev", "/dev", "--tmpfs", "/tmp", "--",
+                          "/usr/bin/true", nullptr};
+    const char* envp[] = {nullptr};
+    ::execve(kBwrap, const_cast<char**>(argv), const_cast<char**>(envp));
+    _exit(127);
+  }
+  ::close(err[1]);
+  std::string msg;
+  char buf[512];
+  ssize_t n;
+  while ((n = ::read(err[0], buf, sizeof buf)) > 0 && msg.size() < 4096) msg.append(buf, n);
+  ::close(err[0]);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
+  while (!msg.empty() && msg.back() == '\n') msg.pop_back();
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 126) {
+    return "cannot switch to the slot UID " + std::to_string(uid);
+  }
+  return "bubblewrap cannot create a box as uid " + std::to_string(uid) +
+         " (user namespaces disabled or an unprivileged container?)" +
+         (msg.empty() ? "" : ": " + msg);
+}
+
+}  // namespace glgrade::sandbox

@@ -1,0 +1,20 @@
+// Namespaces of the box: all of them (user, mount, pid, net, ipc, uts, cgroup), a new session,
+// no further user namespaces inside, and death with the host.
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace glgrade::sandbox {
+
+void append_namespace_args(std::vector<std::string>* args);
+
+// Runs a trivial box as uid/gid and reports why it cannot work (empty when it does): missing
+// bwrap, user namespaces disabled for unprivileged users, an unprivileged container...
+std::string probe_namespaces(uid_t uid, gid_t gid);
+
+inline constexpr const char* kBwrap = "/usr/bin/bwrap";
+
+}  // namespace glgrade::sandbox
