@@ -1,0 +1,53 @@
+/*
+ * Bitmap_E.c
+ * Programul deseneaza caracterul E ca bitmap (primitiva raster) de trei ori.
+ * 10 x 12 pixeli, cate 2 octeti pe rand, randurile de jos in sus.
+ */
+/* Reconstruction after the first-edition Programming Guide's drawf.c (see README). */
+#include "glos.h"
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/glaux.h>
+
+GLubyte rasters[24] = {
+    0xff, 0xc0, 0xff, 0xc0, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00,
+    0xff, 0x00, 0xff, 0x00, 0xc0, 0x00, 0xc0, 0x00, 0xc0, 0x00,
+    0xff, 0xc0, 0xff, 0xc0};
+
+void myinit(void)
+{
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glClearColor(0.0, 0.0, 0.0, 0.0);
+}
+
+void CALLBACK display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0, 1.0, 1.0);
+    glRasterPos2i(20, 20);
+    glBitmap(10, 12, 0.0, 0.0, 12.0, 0.0, rasters);
+    glBitmap(10, 12, 0.0, 0.0, 12.0, 0.0, rasters);
+    glBitmap(10, 12, 0.0, 0.0, 12.0, 0.0, rasters);
+    glFlush();
+}
+
+void CALLBACK myReshape(GLsizei w, GLsizei h)
+{
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, w, 0, h, -1.0, 1.0);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+int main(int argc, char** argv)
+{
+    auxInitDisplayMode(AUX_SINGLE | AUX_RGB);
+    auxInitPosition(0, 0, 100, 100);
+    auxInitWindow("Bitmap E");
+    myinit();
+    auxReshapeFunc(myReshape);
+    auxMainLoop(display);
+    return(0);
+}
