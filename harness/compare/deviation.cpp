@@ -1,0 +1,74 @@
+#include "harness/compare/deviation.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace glgrade::compare {
+namespace {
+
+inline uint32_t load(const uint8_t* p) {
+  uint32_t v;
+  std::memcpy(&v, p, 4);
+  return v;
+}
+
+struct Closeness {
+  std::array<int, 4> thr;
+  int channels;
+  bool operator()(const uint8_t* a, const uint8_t* b) const {
+    for (int c = 0; c < channels; ++c) {
+      if (std::abs(int(a[c]) - int(b[c])) > thr[c]) return false;
+    }
+    return true;
+  }
+};
+
+// True when some pixel of `img` within the window around (x, y) is close to `px`.
+bool found_near(const cv::Mat& img, int x, int y, int r, const uint8_t* px, const Closeness& close) {
+  const int y0 = std::max(0, y - r), y1 = std::min(img.rows - 1, y + r);
+  const int x0 = std::max(0, x - r), x1 = std::min(img.cols - 1, x + r);
+  for (int yy = y0; yy <= y1; ++yy) {
+    const uint8_t* row = img.ptr<uint8_t>(yy);
+    for (int xx = x0; xx <= x1; ++xx) {
+      if (close(px, row + 4 * xx)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+DeviationResult deviation_compare(const cv::Mat& ref, const cv::Mat& sub,
+                                  const std::array<int, 4>& threshold, int radius,
+                                  bool compare_alpha, const cv::Mat& care) {
+  CV_Assert(ref.type() == CV_8UC4 && sub.type() == CV_8UC4 && ref.size() == sub.size());
+  CV_Assert(care.empty() || (care.type() == CV_8UC1 && care.size() == ref.size()));
+  DeviationResult out;
+  out.error = cv::Mat::zeros(ref.size(), CV_8U);
+  out.changed = cv::Mat::zeros(ref.size(), CV_8U);
+  const uint32_t lanes = compare_alpha ? 0xFFFFFFFFu : 0x00FFFFFFu;  // little-endian RGBA
+  const Closeness close{threshold, compare_alpha ? 4 : 3};
+  for (int y = 0; y < ref.rows; ++y) {
+    const uint8_t* a = ref.ptr<uint8_t>(y);
+    const uint8_t* b = sub.ptr<uint8_t>(y);
+    const uint8_t* m = care.empty() ? nullptr : care.ptr<uint8_t>(y);
+    uint8_t* err = out.error.ptr<uint8_t>(y);
+    uint8_t* chg = out.changed.ptr<uint8_t>(y);
+    for (int x = 0; x < ref.cols; ++x) {
+      // Most pixels of two renders of the same scene are bit-identical: one word compare.
+      if (((load(a + 4 * x) ^ load(b + 4 * x)) & lanes) == 0) continue;
+      if (m && m[x] == 0) continue;
+      chg[x] = 255;
+      ++out.changed_count;
+      if (close(a + 4 * x, b + 4 * x)) continue;
+      if (!found_near(sub, x, y, radius, a + 4 * x, close) ||
+          !found_near(ref, x, y, radius, b + 4 * x, close)) {
+        err[x] = 255;
+        ++out.errors;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace glgrade::compare

@@ -1,0 +1,42 @@
+// Both SSIM and FLIP are local: a pixel's value depends only on a window of radius `margin`.
+// Where both images agree on that whole window SSIM is exactly 1 and FLIP exactly 0, so only
+// tiles near changed pixels need filtering. This visits those tiles, merged into horizontal
+// spans, with the span grown by `margin` (clamped to the image) as the filter input.
+#pragma once
+
+#include <algorithm>
+#include <opencv2/core.hpp>
+
+namespace glgrade::compare {
+
+inline constexpr int kTileSize = 64;
+
+// fn(inner, outer): inner = pixels whose value is wanted, outer = inner grown by margin.
+// changed: CV_8U, non-zero where the images differ; empty means "everything may differ".
+template <typename Fn>
+void for_each_dirty_span(const cv::Size size, const cv::Mat& changed, int margin, Fn&& fn) {
+  const cv::Rect image(0, 0, size.width, size.height);
+  auto grow = [&](cv::Rect r) {
+    return cv::Rect(r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin) &
+           image;
+  };
+  for (int ty = 0; ty < size.height; ty += kTileSize) {
+    const int th = std::min(kTileSize, size.height - ty);
+    int span_start = -1;
+    auto flush = [&](int end_x) {
+      if (span_start < 0) return;
+      const cv::Rect inner(span_start, ty, end_x - span_start, th);
+      fn(inner, grow(inner));
+      span_start = -1;
+    };
+    for (int tx = 0; tx < size.width; tx += kTileSize) {
+      const cv::Rect tile(tx, ty, std::min(kTileSize, size.width - tx), th);
+      const bool dirty = changed.empty() || cv::countNonZero(changed(grow(tile))) > 0;
+      if (dirty && span_start < 0) span_start = tx;
+      if (!dirty) flush(tx);
+    }
+    flush(size.width);
+  }
+}
+
+}  // namespace glgrade::compare
