@@ -9,7 +9,9 @@ add_library(glgrade_sandbox STATIC
   mounts.cpp
   namespaces.cpp
   rlimits.cpp
+  safe_read.cpp
   seccomp.cpp
+  upload.cpp
   verdict.cpp
 )
 # The repository root, so that includes read "sandbox/..." and "harness/protocol/...".
