@@ -4,7 +4,9 @@ add_library(glgrade_hostile_box STATIC box.cpp)
 target_link_libraries(glgrade_hostile_box PUBLIC glgrade_sandbox GTest::gtest)
 
 add_executable(glgrade_hostile_tests
+  escape_test.cpp
   resources_test.cpp
+  syscall_test.cpp
 )
 target_link_libraries(glgrade_hostile_tests PRIVATE glgrade_hostile_box GTest::gtest_main)
 gtest_discover_tests(glgrade_hostile_tests PROPERTIES TIMEOUT 60)
