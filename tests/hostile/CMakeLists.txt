@@ -4,7 +4,9 @@ add_library(glgrade_hostile_box STATIC box.cpp)
 target_link_libraries(glgrade_hostile_box PUBLIC glgrade_sandbox GTest::gtest)
 
 add_executable(glgrade_hostile_tests
+  compile_attacks_test.cpp
   escape_test.cpp
+  host_reading_test.cpp
   resources_test.cpp
   syscall_test.cpp
 )
