@@ -1,0 +1,65 @@
+// glgrade-vrml [--script SCRIPT.json] SCENE.wrl
+//
+// Run by the host (harness/run) in a sandboxed child, cwd = the submission folder. Everything it
+// reports goes out on fd 3 (harness/protocol/channel.h); stderr is only for a person running it
+// by hand.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "player.h"
+#include "protocol/channel.h"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr, "usage: glgrade-vrml [--script SCRIPT.json] SCENE.wrl\n");
+  return 2;
+}
+
+// A bad script or command line is the grader's fault, reported like any other.
+int grader_fault(const std::string& message) {
+  std::fprintf(stderr, "glgrade-vrml: %s\n", message.c_str());
+  glgrade::protocol::send(glgrade::protocol::kResultFd,
+                          {{"type", "fault"}, {"who", "grader"}, {"message", message}});
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string scene, script_path;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--script" && i + 1 < argc) {
+      script_path = argv[++i];
+    } else if (!a.empty() && a[0] == '-') {
+      return usage();
+    } else if (scene.empty()) {
+      scene = a;
+    } else {
+      return usage();
+    }
+  }
+  if (scene.empty()) return usage();
+
+  glgrade::vrml::Run run;
+  run.scene_path = scene;
+  run.fd = glgrade::protocol::kResultFd;
+  if (script_path.empty()) {
+    run.script = glgrade::script::default_script();
+  } else {
+    std::ifstream in(script_path);
+    if (!in) return grader_fault("cannot open the script " + script_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      run.script = glgrade::script::parse_text(text.str());
+    } catch (const std::invalid_argument& e) {
+      return grader_fault(e.what());
+    }
+  }
+  return glgrade::vrml::play(run);
+}
