@@ -9,6 +9,7 @@ add_executable(glgrade_hostile_tests
   host_reading_test.cpp
   resources_test.cpp
   syscall_test.cpp
+  upload_test.cpp
 )
 target_link_libraries(glgrade_hostile_tests PRIVATE glgrade_hostile_box GTest::gtest_main)
 gtest_discover_tests(glgrade_hostile_tests PROPERTIES TIMEOUT 60)
