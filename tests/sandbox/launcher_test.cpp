@@ -1,0 +1,153 @@
+// The launcher's mechanics, through the unsafe_none isolation (a plain child with rlimits) and
+// the box: descriptors, environment, stdin, caps, the wall clock, accounting.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include "sandbox/chain.h"
+#include "sandbox/mounts.h"
+#include "sandbox/sandbox.h"
+
+namespace glgrade::sandbox {
+namespace {
+
+Spec shell(const std::string& script) {
+  Spec s;
+  s.argv = {"/bin/sh", "-c", script};
+  s.env = {"PATH=/usr/bin:/bin", "ONLY=this"};
+  s.limits.wall_seconds = 5;
+  return s;
+}
+const Policy kUnsafe{Isolation::unsafe_none, 0};
+const Policy kBox{Isolation::sandboxed, 170};
+
+TEST(Launcher, CollectsEachChannelSeparately) {
+  Spec s = shell("echo out; echo err >&2; echo res >&3");
+  s.outputs = {{1, 100}, {2, 100}, {3, 100}};
+  for (const Policy& p : {kUnsafe, kBox}) {
+    Result r = run(s, p);
+    ASSERT_EQ(r.verdict, Verdict::ok) << r.detail;
+    EXPECT_EQ(r.outputs[0].data, "out\n");
+    EXPECT_EQ(r.outputs[1].data, "err\n");
+    EXPECT_EQ(r.outputs[2].data, "res\n");
+  }
+}
+
+TEST(Launcher, EnvironmentIsExactlyTheSpecsWhenUnsafe) {
+  ::setenv("GLGRADE_LEAK", "1", 1);
+  Result r = run(shell("env"), kUnsafe);
+  ::unsetenv("GLGRADE_LEAK");
+  EXPECT_EQ(r.outputs[0].data.find("GLGRADE_LEAK"), std::string::npos);
+  EXPECT_NE(r.outputs[0].data.find("ONLY=this"), std::string::npos);
+}
+
+TEST(Launcher, BoxEnvironmentForcesTheShaderCacheOffAndFillsDefaults) {
+  auto env = box_environment({"MESA_SHADER_CACHE_DISABLE=false", "HOME=/work", "X=1"});
+  auto has = [&](const std::string& e) { return std::count(env.begin(), env.end(), e) == 1; };
+  EXPECT_TRUE(has("MESA_SHADER_CACHE_DISABLE=true"));
+  EXPECT_FALSE(has("MESA_SHADER_CACHE_DISABLE=false"));
+  EXPECT_TRUE(has("HOME=/work"));
+  EXPECT_TRUE(has("X=1"));
+  EXPECT_TRUE(has("LP_NUM_THREADS=2"));
+  EXPECT_TRUE(has("MALLOC_ARENA_MAX=2"));
+}
+
+TEST(Launcher, StdinPipeDeliversALineSentAfterLaunch) {
+  Spec s = shell("read cmd path; echo \"got $cmd $path\"");
+  s.stdin_pipe = true;
+  for (const Policy& p : {kUnsafe, kBox}) {
+    auto proc = start(s, p);
+    ASSERT_GE(proc->stdin_fd(), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const char line[] = "go /work/student.so\n";
+    ASSERT_EQ(::write(proc->stdin_fd(), line, sizeof line - 1),
+              static_cast<ssize_t>(sizeof line - 1));
+    Result r = proc->wait();
+    EXPECT_EQ(r.outputs[0].data, "got go /work/student.so\n");
+  }
+}
+
+TEST(Launcher, NoStdinPipeMeansEmptyStdin) {
+  auto proc = start(shell("cat; echo done"), kUnsafe);
+  EXPECT_EQ(proc->stdin_fd(), -1);
+  EXPECT_EQ(proc->wait().outputs[0].data, "done\n");
+}
+
+TEST(Launcher, CapTruncatesAndReportsAtTheBoundary) {
+  Spec s = shell("printf 1234567890");
+  s.outputs = {{1, 10}};
+  Result at = run(s, kUnsafe);
+  EXPECT_EQ(at.verdict, Verdict::ok);
+  EXPECT_FALSE(at.outputs[0].truncated);
+  s.outputs = {{1, 9}};
+  Result over = run(s, kUnsafe);
+  EXPECT_EQ(over.verdict, Verdict::output_limit);
+  EXPECT_TRUE(over.outputs[0].truncated);
+  EXPECT_EQ(over.outputs[0].data, "123456789");
+}
+
+TEST(Launcher, WallClockKillsTheWholeProcessGroup) {
+  Spec s = shell("(sleep 30; echo late) & sleep 30");
+  s.limits.wall_seconds = 0.5;
+  auto t0 = std::chrono::steady_clock::now();
+  Result r = run(s, kUnsafe);
+  double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.verdict, Verdict::time_limit);
+  EXPECT_NE(r.detail.find("wall"), std::string::npos);
+  EXPECT_LT(took, 2.0);
+  EXPECT_EQ(r.outputs[0].data, "");
+}
+
+TEST(Launcher, ExitCodesAndSignalsAreReported) {
+  EXPECT_EQ(run(shell("exit 7"), kUnsafe).exit_code, 7);
+  Result r = run(shell("kill -SEGV $$"), kUnsafe);
+  EXPECT_EQ(r.verdict, Verdict::runtime_error);
+  EXPECT_EQ(r.signal, 11);
+  Result b = run(shell("kill -SEGV $$"), kBox);
+  EXPECT_EQ(b.signal, 11);
+}
+
+TEST(Launcher, AccountingIsFilled) {
+  Result r = run(shell("i=0; while [ $i -lt 20000 ]; do i=$((i+1)); done"), kBox);
+  ASSERT_EQ(r.verdict, Verdict::ok) << r.detail;
+  EXPECT_GT(r.cpu_seconds, 0.005);
+  EXPECT_GE(r.wall_seconds, r.cpu_seconds * 0.5);
+  EXPECT_GT(r.peak_memory_bytes, 100u << 10);
+  EXPECT_EQ(r.memory_accounting, "cgroup1");  // this machine; cgroup2 elsewhere
+  EXPECT_EQ(r.isolation, "bubblewrap+seccomp");
+  EXPECT_GE(r.peak_tasks, 1);
+  EXPECT_EQ(run(shell("true"), kUnsafe).isolation, "none (UNSAFE)");
+}
+
+TEST(Launcher, BadSpecsAreInternalErrorsNotTheProgramsFault) {
+  Spec s = shell("true");
+  s.binds = {{"/nonexistent-host-dir", "/work", false}};
+  EXPECT_EQ(run(s, kBox).verdict, Verdict::internal_error);
+  s.binds = {{"/tmp", "/work/../etc", false}};
+  EXPECT_EQ(run(s, kBox).verdict, Verdict::internal_error);
+  Spec rel = shell("true");
+  rel.argv[0] = "sh";
+  EXPECT_EQ(run(rel, kUnsafe).verdict, Verdict::internal_error);
+  Spec slot = shell("true");
+  EXPECT_EQ(run(slot, Policy{Isolation::sandboxed, kMaxSlots}).verdict, Verdict::internal_error);
+}
+
+TEST(Launcher, SandboxIsAvailableHere) { EXPECT_EQ(check_available(), ""); }
+
+TEST(Mounts, BoxPathsMustBeNormalisedAndAbsolute) {
+  EXPECT_TRUE(valid_box_path("/"));
+  EXPECT_TRUE(valid_box_path("/work"));
+  EXPECT_TRUE(valid_box_path("/work/a.b"));
+  EXPECT_FALSE(valid_box_path("work"));
+  EXPECT_FALSE(valid_box_path("/work/"));
+  EXPECT_FALSE(valid_box_path("/work/../etc"));
+  EXPECT_FALSE(valid_box_path("/work//x"));
+  EXPECT_FALSE(valid_box_path("/./x"));
+  EXPECT_FALSE(valid_box_path(""));
+}
+
+}  // namespace
+}  // namespace glgrade::sandbox
