@@ -1,0 +1,81 @@
+#include "trace.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <iterator>
+#include <map>
+#include <string>
+
+#include "trace_table.h"
+
+namespace glgrade::trace {
+namespace detail {
+namespace {
+
+// glBegin's valid modes are the consecutive values GL_POINTS (0) .. GL_POLYGON (9).
+constexpr const char* kModeNames[] = {
+    "GL_POINTS",         "GL_LINES",        "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES",
+    "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS",     "GL_QUAD_STRIP", "GL_POLYGON",
+};
+constexpr unsigned kModeCount = std::size(kModeNames);
+std::uint64_t g_mode_counts[kModeCount];
+// Invalid modes are rare (a student passing GL_QUAD or a count by mistake): a map is fine here.
+std::map<unsigned, std::uint64_t> g_other_modes;
+
+}  // namespace
+
+void note_begin(unsigned mode) {
+  if (mode < kModeCount) {
+    ++g_mode_counts[mode];
+  } else {
+    ++g_other_modes[mode];
+  }
+}
+
+}  // namespace detail
+
+nlohmann::json calls_json() {
+  using namespace detail;
+  std::map<std::string, std::uint64_t> by_name;
+  for (std::size_t i = 0; i < kFunctionCount; ++i) {
+    if (g_counts[i] != 0) by_name[kFunctions[i].reported] += g_counts[i];
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, count] : by_name) out[name] = count;
+  return out;
+}
+
+nlohmann::json begin_modes_json() {
+  using namespace detail;
+  nlohmann::json out = nlohmann::json::object();
+  for (unsigned m = 0; m < kModeCount; ++m) {
+    if (g_mode_counts[m] != 0) out[kModeNames[m]] = g_mode_counts[m];
+  }
+  for (const auto& [mode, count] : g_other_modes) {
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", mode);
+    out[hex] = count;
+  }
+  return out;
+}
+
+void reset() {
+  using namespace detail;
+  std::fill(std::begin(g_counts), std::end(g_counts), 0);
+  std::fill(std::begin(g_mode_counts), std::end(g_mode_counts), 0);
+  g_other_modes.clear();
+}
+
+std::vector<std::string> unexported_wrappers() {
+  std::vector<std::string> missing;
+  for (const auto& f : detail::kFunctions) {
+    std::string symbol = std::string("__wrap_") + f.symbol;
+    if (dlsym(RTLD_DEFAULT, symbol.c_str()) == nullptr) missing.push_back(f.symbol);
+  }
+  return missing;
+}
+
+}  // namespace glgrade::trace

@@ -1,0 +1,10 @@
+// The runtime core's present hook, recorded so tests can see what glFlush/glFinish reported.
+#include "flush_hook.h"
+
+namespace glgrade::trace::testing {
+std::vector<int> g_flushes;
+}
+
+extern "C" void glgrade_rt_on_flush(int is_finish) {
+  glgrade::trace::testing::g_flushes.push_back(is_finish);
+}
