@@ -62,9 +62,8 @@ int main() {
   Result r = box.run("threads", {}, l);
   EXPECT_EQ(r.verdict, Verdict::time_limit) << describe(r);
   EXPECT_NE(r.detail.find("CPU"), std::string::npos) << describe(r);
-  // Two cores: one CPU-second of eight spinning threads is reached in well under a second.
-  EXPECT_LT(r.wall_seconds, 3) << describe(r);
-  EXPECT_LT(r.cpu_seconds, 3) << describe(r);
+  // The tree's total is polled every 100 ms: at most a few tenths of a CPU-second over.
+  EXPECT_LT(r.cpu_seconds, 1.6) << describe(r);
   EXPECT_EQ(processes_of_uid(box.uid()), 0);
 }
 

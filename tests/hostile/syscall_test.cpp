@@ -2,6 +2,9 @@
 // security_violation (a filter that merely returned an error would leave the program running).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "box.h"
 
 namespace glgrade::hostile {
@@ -58,10 +61,18 @@ int main(int argc, char** argv) {
   return 0;
 })";
 
+const char* const kDeniedCalls[] = {
+    "ptrace", "ptrace_attach", "process_vm_readv", "process_vm_writev", "mount", "umount",
+    "unshare", "setns", "bpf", "perf_event_open", "io_uring", "keyctl", "userfaultfd",
+    "init_module", "TIOCSTI", "clone_newuser", "clone_newnet", "socket_netlink", "socket_inet6"};
+
 class DeniedSyscall : public testing::TestWithParam<const char*> {};
 
 TEST_P(DeniedSyscall, IsASecurityViolation) {
-  Box box(130);
+  // One slot per call, so that cases running in parallel do not see each other's processes.
+  int index = static_cast<int>(std::find(std::begin(kDeniedCalls), std::end(kDeniedCalls),
+                                         GetParam()) - std::begin(kDeniedCalls));
+  Box box(200 + index);
   box.compile("attempt", kAttempt);
   Result r = box.run("attempt", {GetParam()});
   EXPECT_EQ(r.verdict, Verdict::security_violation) << describe(r);
@@ -69,12 +80,7 @@ TEST_P(DeniedSyscall, IsASecurityViolation) {
   EXPECT_EQ(processes_of_uid(box.uid()), 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Hostile, DeniedSyscall,
-                         testing::Values("ptrace", "ptrace_attach", "process_vm_readv",
-                                         "process_vm_writev", "mount", "umount", "unshare",
-                                         "setns", "bpf", "perf_event_open", "io_uring", "keyctl",
-                                         "userfaultfd", "init_module", "TIOCSTI", "clone_newuser",
-                                         "clone_newnet", "socket_netlink", "socket_inet6"));
+INSTANTIATE_TEST_SUITE_P(Hostile, DeniedSyscall, testing::ValuesIn(kDeniedCalls));
 
 // The other side of the threshold: what a lab program, the compiler and Mesa do use.
 TEST(Hostile, AllowedCallsStillWork) {
