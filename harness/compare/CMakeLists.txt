@@ -4,8 +4,10 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 # describes the library alone.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-add_library(glgrade_compare STATIC
-  image_io.cpp
+# The pure comparison (OpenCV core+imgproc only). Split from the file I/O because Debian's
+# OpenImageIO drags ~250 shared libraries in and adds about a second to every process start.
+add_library(glgrade_compare_core STATIC
+  image.cpp
   settings.cpp
   deviation.cpp
   ssim.cpp
@@ -15,14 +17,16 @@ add_library(glgrade_compare STATIC
   compare.cpp
   evidence.cpp
   report.cpp
-  cli.cpp
 )
-target_include_directories(glgrade_compare PUBLIC ${CMAKE_SOURCE_DIR})
-# Evidence and loading go through OpenImageIO; OpenCV is limited to core+imgproc here.
-target_link_libraries(glgrade_compare
-  PUBLIC opencv_core opencv_imgproc nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::OIIO)
-target_include_directories(glgrade_compare SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+# The repository root, so includes read "harness/compare/...".
+target_include_directories(glgrade_compare_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_include_directories(glgrade_compare_core SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(glgrade_compare_core PUBLIC opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
+target_compile_options(glgrade_compare_core PRIVATE -Wall -Wextra)
+
+# Everything: core + PNG loading/evidence writing (OpenImageIO) + the CLI entry point.
+add_library(glgrade_compare STATIC image_io.cpp evidence_io.cpp cli.cpp)
+target_link_libraries(glgrade_compare PUBLIC glgrade_compare_core PRIVATE PkgConfig::OIIO)
 target_compile_options(glgrade_compare PRIVATE -Wall -Wextra)
 
 # Standalone entry point for local testing; the `glgrade` binary calls cli_main() itself.

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "harness/compare/compare.h"
-#include "harness/compare/evidence.h"
+#include "harness/compare/evidence_io.h"
 #include "harness/compare/image_io.h"
 #include "harness/compare/report.h"
 

@@ -8,7 +8,7 @@
 #include "harness/compare/deviation.h"
 #include "harness/compare/evidence.h"
 #include "harness/compare/flip.h"
-#include "harness/compare/image_io.h"
+#include "harness/compare/image.h"
 #include "harness/compare/ssim.h"
 
 namespace glgrade::compare {

@@ -1,13 +1,9 @@
 // Evidence images: what a student looks at instead of reading figures.
 #pragma once
 
-#include <map>
 #include <opencv2/core.hpp>
-#include <string>
 
 namespace glgrade::compare {
-
-struct Evidence;
 
 // Dimmed grey reference; mismatched pixels in red (colour differs), blue (reference drawn,
 // submission not: missing) or green (submission drew over background: extra).
@@ -17,9 +13,5 @@ cv::Mat render_diff(const cv::Mat& ref, const cv::Mat& error, const cv::Mat& fg_
 cv::Mat render_heatmap(const cv::Mat& flip_map);
 // reference | submitted | diff under bilingual captions; diff may be empty (size mismatch).
 cv::Mat render_side_by_side(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& diff);
-
-// Writes the non-empty evidence images as PNG into dir (created if needed); returns
-// name -> path for "diff", "flip", "side_by_side", "error_mask".
-std::map<std::string, std::string> write_evidence(const std::string& dir, const Evidence& e);
 
 }  // namespace glgrade::compare

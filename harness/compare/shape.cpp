@@ -110,8 +110,10 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
   for (const cv::Point g : guesses) {
     for (int dy = -2; dy <= 2; ++dy) {
       for (int dx = -2; dx <= 2; ++dx) {
+        // Candidates just past max_offset are scored too, so that a shift beyond the range
+        // is recognised as such instead of being reported as one clamped to its edge.
         const cv::Point d(g.x + dx, g.y + dy);
-        if (std::abs(d.x) > max_offset || std::abs(d.y) > max_offset) continue;
+        if (std::abs(d.x) > max_offset + 2 || std::abs(d.y) > max_offset + 2) continue;
         const int64_t cost = disagreement(fg_ref, fg_sub, box_ref, box_sub, d);
         const bool closer = std::abs(d.x) + std::abs(d.y) < std::abs(best.dx) + std::abs(best.dy);
         if (cost < best.disagreement_at_offset || (cost == best.disagreement_at_offset && closer)) {
@@ -122,7 +124,8 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
       }
     }
   }
-  if (2 * best.disagreement_at_offset > best.disagreement_at_zero) {
+  const bool in_range = std::abs(best.dx) <= max_offset && std::abs(best.dy) <= max_offset;
+  if (!in_range || 4 * best.disagreement_at_offset > 3 * best.disagreement_at_zero) {
     best.dx = best.dy = 0;
     best.disagreement_at_offset = best.disagreement_at_zero;
   }
