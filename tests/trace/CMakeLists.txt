@@ -1,6 +1,7 @@
 # Tests of harness/runtime/trace: counters, glBegin modes, state snapshot, the generated wrap
 # list, and the student-.so linking scheme end to end.
 if(NOT TARGET glgrade_rt_trace)
+  message(STATUS "tests/trace skipped: harness/runtime does not add_subdirectory(trace) yet")
   return()
 endif()
 

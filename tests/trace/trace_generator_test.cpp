@@ -20,7 +20,7 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-class Generator : public ::testing::Test {
+class TraceGenerator : public ::testing::Test {
  protected:
   void SetUp() override {
     std::string t = (fs::temp_directory_path() / "trace-gen-XXXXXX").string();
@@ -46,14 +46,14 @@ class Generator : public ::testing::Test {
   std::string gl_, aux_;
 };
 
-TEST_F(Generator, RealHeadersGenerate) {
+TEST_F(TraceGenerator, RealHeadersGenerate) {
   std::string out;
   ASSERT_EQ(run(&out), 0) << out;
   EXPECT_NE(out.find("not wrapped: glBlendEquationSeparateATI"), std::string::npos) << out;
   EXPECT_NE(slurp(dir_ / "w.rsp").find("--wrap=auxSolidTeapot\n"), std::string::npos);
 }
 
-TEST_F(Generator, FailsWithTheTextOfAnUnparsablePrototype) {
+TEST_F(TraceGenerator, FailsWithTheTextOfAnUnparsablePrototype) {
   gl_ += "\nGLAPI void GLAPIENTRY glBroken( void (*cb)(int) );\n";
   std::string out;
   EXPECT_NE(run(&out), 0);
@@ -61,21 +61,21 @@ TEST_F(Generator, FailsWithTheTextOfAnUnparsablePrototype) {
   EXPECT_FALSE(fs::exists(dir_ / "w.rsp"));
 }
 
-TEST_F(Generator, FailsOnAnAuxFunctionDeclaredWithoutApientry) {
+TEST_F(TraceGenerator, FailsOnAnAuxFunctionDeclaredWithoutApientry) {
   aux_ += "\nvoid auxForgotten(int x);\n";
   std::string out;
   EXPECT_NE(run(&out), 0);
   EXPECT_NE(out.find("auxForgotten(int x)"), std::string::npos) << out;
 }
 
-TEST_F(Generator, FailsOnConflictingRedeclaration) {
+TEST_F(TraceGenerator, FailsOnConflictingRedeclaration) {
   gl_ += "\nGLAPI void GLAPIENTRY glVertex3f( GLdouble x, GLdouble y, GLdouble z );\n";
   std::string out;
   EXPECT_NE(run(&out), 0);
   EXPECT_NE(out.find("conflicting declarations"), std::string::npos) << out;
 }
 
-TEST_F(Generator, MultiLinePrototypesAndUnnamedOrArrayParameters) {
+TEST_F(TraceGenerator, MultiLinePrototypesAndUnnamedOrArrayParameters) {
   gl_ +=
       "\nGLAPI const GLubyte * GLAPIENTRY\n   glTestOnly( GLenum,\n"
       "      const GLfloat m[16], /* comment */ GLint *  );\n";

@@ -195,6 +195,19 @@ TEST_F(StateSnapshot, PointSizeLineWidthClearColorViewport) {
   EXPECT_EQ(s["viewport"], (json{2, 3, 20, 10}));
 }
 
+TEST_F(StateSnapshot, HasExactlyTheDocumentedSections) {
+  std::vector<std::string> keys;
+  json s = state_snapshot();
+  for (const auto& [key, value] : s.items()) keys.push_back(key);
+  EXPECT_EQ(keys,
+            (std::vector<std::string>{
+                "blend",         "clear_color", "clip_planes",  "color_material", "cull_face_mode",
+                "current_color", "depth",       "enabled",      "error",          "front_face",
+                "light_model",   "lights",      "line_width",   "material",       "matrices",
+                "matrix_mode",   "point_size",  "polygon_mode", "shade_model",    "texture",
+                "viewport"}));
+}
+
 TEST_F(StateSnapshot, KeyOrderIsDeterministic) {
   glEnable(GL_LIGHT0);
   EXPECT_EQ(state_snapshot().dump(), state_snapshot().dump());

@@ -28,7 +28,7 @@ std::vector<std::string> rsp_names() {
   return names;
 }
 
-TEST(WrapList, ResponseFileAndTableListTheSameFunctionsOnce) {
+TEST(TraceWrapList, ResponseFileAndTableListTheSameFunctionsOnce) {
   std::vector<std::string> rsp = rsp_names();
   std::set<std::string> unique(rsp.begin(), rsp.end());
   EXPECT_EQ(unique.size(), rsp.size()) << "duplicate --wrap lines";
@@ -38,7 +38,7 @@ TEST(WrapList, ResponseFileAndTableListTheSameFunctionsOnce) {
   EXPECT_EQ(unique, table);
 }
 
-TEST(WrapList, CoversTheFunctionsLabsUse) {
+TEST(TraceWrapList, CoversTheFunctionsLabsUse) {
   std::vector<std::string> rsp = rsp_names();
   std::set<std::string> names(rsp.begin(), rsp.end());
   for (const char* f : {"glVertex3f", "glBegin", "glTexImage2D", "glMap2f", "gluSphere",
@@ -51,7 +51,7 @@ TEST(WrapList, CoversTheFunctionsLabsUse) {
   EXPECT_FALSE(names.count("auxInitWindow"));
 }
 
-TEST(WrapList, EveryFunctionTheHeadersDeclareIsWrapped) {
+TEST(TraceWrapList, EveryFunctionTheHeadersDeclareIsWrapped) {
   // An independent reading of the headers: the preprocessor's, not the generator's parser.
   std::string out;
   std::string cmd = std::string(GLGRADE_TEST_CC) + " -E -P -DGL_GLEXT_LEGACY -I" +
@@ -71,7 +71,7 @@ TEST(WrapList, EveryFunctionTheHeadersDeclareIsWrapped) {
   EXPECT_EQ(declared, wrapped);
 }
 
-TEST(WrapList, AuxAlternativesAreReportedUnderTheMacroName) {
+TEST(TraceWrapList, AuxAlternativesAreReportedUnderTheMacroName) {
   int checked = 0;
   for (const auto& f : kFunctions) {
     std::string s = f.symbol;
@@ -95,7 +95,7 @@ TEST(WrapList, AuxAlternativesAreReportedUnderTheMacroName) {
   EXPECT_EQ(checked, 6);
 }
 
-TEST(WrapList, ThisBinaryExportsEveryGlAndGluWrapper) {
+TEST(TraceWrapList, ThisBinaryExportsEveryGlAndGluWrapper) {
   // Linked without glgrade_rt_trace_aux, so exactly the aux wrappers are missing.
   std::set<std::string> aux;
   for (const auto& f : kFunctions) {

@@ -25,6 +25,8 @@ nlohmann::json begin_modes_json();
 // flag — so call it where no later check of glGetError by the student's code is expected
 // (e.g. when presenting a frame). With no current context it returns {"no_context": true};
 // between glBegin and glEnd, where GL answers no query, {"inside_begin_end": true}.
+// Light positions/spot directions and clip planes are in eye coordinates, as GL stores them;
+// matrices are 16 floats in GL's column-major order (translation in elements 12-14).
 nlohmann::json state_snapshot();
 
 // Zeroes all counters (tests, or between runs in one process).
