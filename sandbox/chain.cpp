@@ -57,6 +57,7 @@ Prepared prepare_unsafe(const Spec& spec) {
     return p;
   }
   p.exec_path = spec.argv[0];
+  p.chdir = spec.cwd;
   p.argv = spec.argv;
   p.env = spec.env;
   p.memory_accounting = "rlimit";

@@ -17,6 +17,7 @@ namespace glgrade::sandbox {
 struct Prepared {
   std::string setup_error;  // non-empty: do not launch, report internal_error
   std::string exec_path;
+  std::string chdir;  // unsandboxed runs: the child's working directory (bwrap has --chdir)
   std::vector<std::string> argv, env;
   // Host descriptors to place at fixed numbers in the child (seccomp program, bwrap status).
   // The launcher owns and closes them.

@@ -37,6 +37,7 @@ struct ChildArgs {
   gid_t gid;
   pid_t parent;
   int error_fd;
+  const char* chdir;  // nullptr: stay
 };
 
 [[noreturn]] void child_fail(int error_fd, int stage, int err) {
@@ -91,6 +92,7 @@ struct ChildArgs {
   // After the UID change, which clears it; the host dying takes the step with it.
   if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) child_fail(err_fd, 6, errno);
   if (::getppid() != a.parent) _exit(127);
+  if (a.chdir && ::chdir(a.chdir) != 0) child_fail(err_fd, 8, errno);
   ::execve(a.path, a.argv, a.envp);
   child_fail(err_fd, 7, errno);
 }
@@ -104,6 +106,7 @@ const char* stage_name(int stage) {
     case 5: return "switching to the slot UID";
     case 6: return "prctl";
     case 7: return "exec";
+    case 8: return "changing to the working directory";
   }
   return "launch";
 }
@@ -214,7 +217,8 @@ class ProcessImpl final : public Process {
                 prep_.uid,
                 prep_.gid,
                 ::getpid(),
-                err[1]};
+                err[1],
+                prep_.chdir.empty() ? nullptr : prep_.chdir.c_str()};
     start_ = Clock::now();
     pid_ = ::fork();
     if (pid_ == 0) child_main(a);

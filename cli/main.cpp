@@ -1,0 +1,34 @@
+// glgrade: the command line. Each subcommand is a function of its stage.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "commands.h"
+
+namespace {
+void usage(FILE* f) {
+  std::fputs(
+      "usage:\n"
+      "  glgrade run FILE... [--script S.json] [--out DIR] [--no-sandbox]\n"
+      "      compile and run a lab program (or render a .wrl scene) under an event script;\n"
+      "      writes DIR/NAME.png for each capture and DIR/run.json (default DIR: out)\n"
+      "  glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]\n"
+      "      compare two frames; prints the result as JSON\n",
+      f);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  std::string cmd = argv[1];
+  if (cmd == "run") return glgrade::cli::run_command(argc - 1, argv + 1);
+#ifdef GLGRADE_HAVE_COMPARE
+  if (cmd == "compare") return glgrade::cli::compare_command(argc - 1, argv + 1);
+#endif
+  std::fprintf(stderr, "glgrade: unknown command \"%s\"\n", cmd.c_str());
+  usage(stderr);
+  return 2;
+}

@@ -1,0 +1,73 @@
+#include "compile.h"
+
+#include <algorithm>
+#include <cctype>
+#include <sstream>
+
+#include "build_flags.h"
+
+namespace glgrade::build {
+namespace {
+
+std::string ext_of(const std::string& name) {
+  auto dot = name.rfind('.');
+  if (dot == std::string::npos) return "";
+  std::string e = name.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::istringstream in(s);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+}  // namespace
+
+bool is_source(const std::string& name) {
+  std::string e = ext_of(name);
+  return e == "c" || e == "cpp" || e == "cc" || e == "cxx";
+}
+
+bool is_cxx(const std::string& name) { return is_source(name) && ext_of(name) != "c"; }
+
+std::vector<std::string> command(const Request& r, const Toolchain& t) {
+  const bool any_cxx = std::any_of(r.sources.begin(), r.sources.end(), is_cxx);
+  // One driver call compiles and links; -x picks the language per file, since g++ would take
+  // a .c file for C++ and Visual C compiled .c as C.
+  std::vector<std::string> cmd = {any_cxx ? GLGRADE_CXX : GLGRADE_CC};
+  for (const std::string& f : split(GLGRADE_STUDENT_FLAGS)) cmd.push_back(f);
+  cmd.insert(cmd.end(), {"-I" + t.pch_dir, "-I" + t.include_dir, "-I.", "-include",
+                         "glgrade_prefix.h"});
+  for (const std::string& s : r.sources) {
+    if (!is_source(s)) continue;
+    cmd.push_back(is_cxx(s) ? "-xc++" : "-xc");
+    cmd.push_back(s);
+  }
+  cmd.insert(cmd.end(), {"-xnone", "-shared", "-fuse-ld=lld", "-Wl,@" + t.runtime_dir + "/wrap.rsp",
+                         "-Wl,--no-undefined", "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm",
+                         "-o", r.output});
+  return cmd;
+}
+
+Outcome compile(const Request& r, const Toolchain& t, const sandbox::Spec& base,
+                const sandbox::Policy& policy) {
+  sandbox::Spec spec = base;
+  spec.argv = command(r, t);
+  spec.cwd = r.src_dir;
+  // The compiler's output is the student's diagnostics: stdout and stderr in one channel.
+  spec.outputs = {{1, 64 << 10}, {2, 64 << 10}};
+  Outcome o;
+  o.step = sandbox::run(spec, policy);
+  const std::string& out = o.step.outputs.size() > 0 ? o.step.outputs[0].data : std::string();
+  const std::string& err = o.step.outputs.size() > 1 ? o.step.outputs[1].data : std::string();
+  o.diagnostics = out + err;
+  o.diagnostics_truncated = (o.step.outputs.size() > 1 && o.step.outputs[1].truncated) ||
+                            (!o.step.outputs.empty() && o.step.outputs[0].truncated);
+  o.ok = o.step.verdict == sandbox::Verdict::ok;
+  return o;
+}
+
+}  // namespace glgrade::build

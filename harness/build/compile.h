@@ -1,0 +1,48 @@
+// Compiling and linking a submission into student.so, one sandboxed step.
+//
+// All GL, GLU and aux calls of the student's objects are redirected (ld --wrap) to counting
+// wrappers in libglgrade_runtime.so, so the link needs nothing but that library and libc/libm:
+// with lld it takes milliseconds. A precompiled prefix header (windows.h, GL, GLU, GLAUX and the
+// C headers Visual C made visible) makes the compile cheaper than compiling against the plain
+// system GL headers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sandbox/sandbox.h"
+
+namespace glgrade::build {
+
+// Where the toolchain's parts are, as the compile step sees them (host paths when unsandboxed,
+// box paths inside the sandbox).
+struct Toolchain {
+  std::string include_dir;  // harness/include: the headers students include
+  std::string pch_dir;      // holds glgrade_prefix.h and glgrade_prefix.h.gch/{c,c++}
+  std::string runtime_dir;  // libglgrade_runtime.so and wrap.rsp
+};
+
+struct Request {
+  std::string src_dir;               // the submission (cwd of the compiler), as the step sees it
+  std::vector<std::string> sources;  // file names inside src_dir
+  std::string output;                // the shared object to write, as the step sees it
+};
+
+bool is_source(const std::string& name);  // .c .cpp .cc .cxx (case-insensitive)
+bool is_cxx(const std::string& name);
+
+// The compiler command line (pure: tested without running it).
+std::vector<std::string> command(const Request& r, const Toolchain& t);
+
+struct Outcome {
+  bool ok = false;
+  std::string diagnostics;  // the compiler's and linker's messages, capped
+  bool diagnostics_truncated = false;
+  sandbox::Result step;
+};
+
+// Runs the compile under `policy` with the given limits and environment.
+Outcome compile(const Request& r, const Toolchain& t, const sandbox::Spec& base,
+                const sandbox::Policy& policy);
+
+}  // namespace glgrade::build

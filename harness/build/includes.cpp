@@ -1,0 +1,109 @@
+#include "includes.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+namespace glgrade::build {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t'; }
+
+}  // namespace
+
+IncludeResolver::IncludeResolver(std::vector<std::string> candidates,
+                                 std::function<bool(const std::string&)> exists)
+    : candidates_(std::move(candidates)), exists_(std::move(exists)) {}
+
+std::string IncludeResolver::resolve(const std::string& written) const {
+  std::string p = written;
+  while (p.rfind("./", 0) == 0) p = p.substr(2);
+  if (p.empty() || p[0] == '/') return written;  // absolute: left to the compiler (and sandbox)
+  if (exists_(p)) return p;
+  const std::string want = lower(p);
+  for (const std::string& c : candidates_)
+    if (lower(c) == want) return c;
+  // System headers written in capitals (<Math.h>, <STDIO.H>).
+  if (exists_(want)) return want;
+  return p;
+}
+
+std::string fix_includes(const std::string& text, const IncludeResolver& resolver,
+                         std::vector<IncludeFix>* fixes) {
+  std::string out;
+  out.reserve(text.size());
+  size_t pos = 0;
+  int line = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    std::string ln = text.substr(pos, end - pos);
+    ++line;
+    // # [spaces] include [spaces] <...> or "..."
+    size_t i = 0;
+    while (i < ln.size() && is_space(ln[i])) ++i;
+    if (i < ln.size() && ln[i] == '#') {
+      size_t j = i + 1;
+      while (j < ln.size() && is_space(ln[j])) ++j;
+      if (ln.compare(j, 7, "include") == 0) {
+        size_t k = j + 7;
+        while (k < ln.size() && is_space(ln[k])) ++k;
+        if (k < ln.size() && (ln[k] == '<' || ln[k] == '"')) {
+          char close = ln[k] == '<' ? '>' : '"';
+          size_t e = ln.find(close, k + 1);
+          if (e != std::string::npos) {
+            std::string written = ln.substr(k + 1, e - k - 1);
+            std::string slashed = written;
+            std::replace(slashed.begin(), slashed.end(), '\\', '/');
+            std::string resolved = resolver.resolve(slashed);
+            if (resolved != written) {
+              if (fixes) fixes->push_back({line, written, resolved});
+              ln = ln.substr(0, k + 1) + resolved + ln.substr(e);
+            }
+          }
+        }
+      }
+    }
+    out += ln;
+    if (end < text.size()) out += '\n';
+    pos = end + 1;
+  }
+  return out;
+}
+
+IncludeResolver make_resolver(const std::string& submission_dir,
+                              const std::vector<std::string>& include_dirs) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> candidates;
+  auto collect = [&](const std::string& root) {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(root, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it.depth() > 3) it.disable_recursion_pending();
+      if (it->is_regular_file(ec)) candidates.push_back(fs::relative(it->path(), root, ec).string());
+    }
+  };
+  collect(submission_dir);
+  for (const std::string& d : include_dirs) collect(d);
+  std::vector<std::string> roots = {submission_dir};
+  roots.insert(roots.end(), include_dirs.begin(), include_dirs.end());
+  for (const char* sys : {"/usr/include", "/usr/include/x86_64-linux-gnu",
+                          "/usr/lib/gcc/x86_64-linux-gnu/12/include"})
+    roots.push_back(sys);
+  auto exists = [roots](const std::string& rel) {
+    struct stat st;
+    for (const std::string& r : roots)
+      if (::stat((r + "/" + rel).c_str(), &st) == 0 && S_ISREG(st.st_mode)) return true;
+    return false;
+  };
+  return IncludeResolver(std::move(candidates), exists);
+}
+
+}  // namespace glgrade::build

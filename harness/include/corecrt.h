@@ -1,0 +1,2 @@
+/* MSVC's CRT base header. */
+#include <stddef.h>

@@ -1,0 +1,2 @@
+/* MSVC's split of <math.h>. */
+#include <math.h>

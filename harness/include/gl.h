@@ -1,0 +1,2 @@
+/* Bare "gl.h", as some submissions include it. */
+#include <GL/gl.h>

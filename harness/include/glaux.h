@@ -1,0 +1,2 @@
+/* Bare "glaux.h", as some submissions include it. */
+#include <GL/glaux.h>

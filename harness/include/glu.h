@@ -1,0 +1,2 @@
+/* Bare "glu.h", as some submissions include it. */
+#include <GL/glu.h>

@@ -1,0 +1,2 @@
+/* MSVC's <io.h>: the POSIX calls it declares. */
+#include <unistd.h>

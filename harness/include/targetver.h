@@ -1,0 +1,1 @@
+/* Visual C wizard header: nothing to target here. */

@@ -1,0 +1,50 @@
+// One program under one script: build it, run it in the sandbox, keep the frames it showed.
+// Writes OUT/NAME.png per capture and OUT/run.json (format: docs/run-json.md). The verdict and
+// run.json are the host's: the program only ever reports through the results channel.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sandbox/sandbox.h"
+#include "script/script.h"
+
+namespace glgrade::run {
+
+// Where glgrade's own parts are on the host.
+struct Install {
+  std::string runtime_dir;  // glgrade-runner, libglgrade_runtime.so, wrap.rsp, pch/
+  std::string include_dir;  // the headers students include
+  std::string vrml_renderer;  // glgrade-vrml
+  static Install from_build();  // the build tree this binary belongs to (or $GLGRADE_INSTALL_*)
+};
+
+struct StepLimits {
+  sandbox::Limits compile, run;
+  StepLimits();
+};
+
+struct Options {
+  std::vector<std::string> files;  // the submission: sources, headers, assets (.bmp, .wrl...)
+  script::Script script = script::default_script();
+  bool script_given = false;
+  std::string out_dir = "out";
+  sandbox::Policy policy;
+  StepLimits limits;
+  Install install = Install::from_build();
+};
+
+// Bad input (a missing file, a forbidden name): nothing was run.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Runs and writes the files; returns run.json. Throws InputError for bad input. Grader faults
+// are reported in run.json as verdict "internal_error", never thrown.
+nlohmann::json run(const Options& options);
+
+}  // namespace glgrade::run

@@ -1,0 +1,145 @@
+#include "staging.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "build/compile.h"
+#include "build/includes.h"
+#include "run.h"
+#include "sandbox/upload.h"
+
+namespace glgrade::run {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower_ext(const std::string& name) {
+  auto dot = name.rfind('.');
+  std::string e = dot == std::string::npos ? "" : name.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+bool is_text_code(const std::string& name) {
+  std::string e = lower_ext(name);
+  return build::is_source(name) || e == "h" || e == "hpp" || e == "hh" || e == "hxx";
+}
+
+std::string read_file(const std::string& path, uint64_t cap) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  struct stat st;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw InputError(path + ": not a regular file");
+  }
+  if (static_cast<uint64_t>(st.st_size) > cap) {
+    ::close(fd);
+    throw InputError(path + ": larger than " + std::to_string(cap >> 20) + " MiB");
+  }
+  std::string data(static_cast<size_t>(st.st_size), '\0');
+  size_t got = 0;
+  while (got < data.size()) {
+    ssize_t n = ::read(fd, data.data() + got, data.size() - got);
+    if (n <= 0) break;
+    got += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  data.resize(got);
+  return data;
+}
+
+std::string make_work_dir() {
+  const char* tmp = std::getenv("TMPDIR");
+  std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/glgrade-XXXXXX";
+  if (!::mkdtemp(templ.data())) throw std::runtime_error("cannot create a work folder in " + templ);
+  ::chmod(templ.c_str(), 0755);
+  for (const char* sub : {"src", "build", "home", "tmp"}) {
+    std::string p = templ + "/" + sub;
+    ::mkdir(p.c_str(), 0777);
+    ::chmod(p.c_str(), 0777);  // the step runs as the slot's unprivileged UID
+  }
+  return templ;
+}
+
+}  // namespace
+
+Staged::Staged(Staged&& o) noexcept
+    : work(std::move(o.work)),
+      names(std::move(o.names)),
+      sources(std::move(o.sources)),
+      main_name(std::move(o.main_name)),
+      vrml(o.vrml),
+      include_fixes(std::move(o.include_fixes)) {
+  o.work.clear();
+}
+
+Staged::~Staged() {
+  if (work.empty() || std::getenv("GLGRADE_KEEP_WORK")) return;
+  std::error_code ec;
+  fs::remove_all(work, ec);  // does not follow links the program may have planted
+}
+
+Staged stage(const std::vector<std::string>& files, const std::string& include_dir) {
+  if (files.empty()) throw InputError("no files given");
+  sandbox::UploadLimits limits;
+  std::vector<sandbox::UploadedFile> uploads;
+  for (const std::string& path : files) {
+    std::string name = fs::path(path).filename().string();
+    std::string why = sandbox::check_upload_name(name, limits);
+    if (!why.empty()) throw InputError(path + ": " + why);
+    uploads.push_back({name, read_file(path, limits.max_file_bytes)});
+  }
+  if (std::string why = sandbox::check_uploads(uploads, limits); !why.empty())
+    throw InputError(why);
+
+  Staged st;
+  st.work = make_work_dir();
+  for (const auto& u : uploads) {
+    st.names.push_back(u.name);
+    if (build::is_source(u.name)) st.sources.push_back(u.name);
+    if (lower_ext(u.name) == "wrl" && !st.vrml) {
+      st.vrml = true;
+      st.main_name = u.name;
+    }
+  }
+  if (!st.vrml) {
+    if (st.sources.empty())
+      throw InputError("no C or C++ source among the files (.c, .cpp, .cc, .cxx), nor a .wrl");
+    st.main_name = st.sources.front();
+  }
+  const std::string src = st.work + "/src";
+  int dirfd = ::open(src.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  // Sources are written as the compiler will see them, with include spellings fixed.
+  std::vector<sandbox::UploadedFile> fixed = uploads;
+  build::IncludeResolver resolver = [&] {
+    // Candidates: the submitted names themselves (written below) and glgrade's headers.
+    std::string why = sandbox::write_uploads(dirfd, uploads);
+    if (!why.empty()) throw InputError(why);
+    return build::make_resolver(src, {include_dir});
+  }();
+  for (auto& u : fixed) {
+    if (!is_text_code(u.name)) continue;
+    std::vector<build::IncludeFix> fixes;
+    std::string text = build::fix_includes(u.data, resolver, &fixes);
+    for (const auto& f : fixes)
+      st.include_fixes.push_back(
+          {{"file", u.name}, {"line", f.line}, {"written", f.written}, {"used", f.resolved}});
+    if (fixes.empty()) continue;
+    ::unlinkat(dirfd, u.name.c_str(), 0);
+    u.data = std::move(text);
+    std::string why = sandbox::write_uploads(dirfd, {u});
+    if (!why.empty()) throw InputError(why);
+  }
+  ::close(dirfd);
+  return st;
+}
+
+}  // namespace glgrade::run

@@ -1,0 +1,29 @@
+// The submission, copied into a fresh work folder that the steps see as /box: validated names,
+// bounded sizes, #include spellings fixed in sources and headers (harness/build/includes.h).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace glgrade::run {
+
+struct Staged {
+  std::string work;                  // host path of the work folder (removed by the destructor)
+  std::vector<std::string> names;    // every submitted file, as named in the box
+  std::vector<std::string> sources;  // the C/C++ files among them
+  std::string main_name;             // the first source, or the scene for VRML
+  bool vrml = false;
+  nlohmann::json include_fixes = nlohmann::json::array();
+
+  Staged() = default;
+  Staged(Staged&&) noexcept;
+  Staged& operator=(Staged&&) = delete;
+  ~Staged();
+};
+
+// Throws InputError (run.h) naming the file and the rule it breaks.
+Staged stage(const std::vector<std::string>& files, const std::string& include_dir);
+
+}  // namespace glgrade::run

@@ -1,0 +1,251 @@
+#include "script.h"
+
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace glgrade::script {
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& where, const std::string& what) {
+  throw std::invalid_argument(where + ": " + what);
+}
+
+// Bounds keep a hostile or mistyped script from asking for hours of virtual time or a
+// gigapixel window; they are far above anything a lab needs.
+constexpr int kMaxWindow = 4096;
+constexpr int kMaxRepeat = 10000;
+constexpr double kMaxMs = 24 * 3600 * 1000.0;
+
+int get_int(const json& v, const std::string& where, const char* field, int lo, int hi) {
+  if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v))
+    fail(where, std::string("\"") + field + "\" must be an integer, got " + v.dump());
+  double d = v.get<double>();
+  if (d < lo || d > hi)
+    fail(where, std::string("\"") + field + "\" must be between " + std::to_string(lo) + " and " +
+                    std::to_string(hi) + ", got " + v.dump());
+  return static_cast<int>(d);
+}
+
+double get_ms(const json& v, const std::string& where, const char* field) {
+  if (!v.is_number()) fail(where, std::string("\"") + field + "\" must be a number of ms");
+  double d = v.get<double>();
+  if (!(d >= 0 && d <= kMaxMs))
+    fail(where, std::string("\"") + field + "\" must be between 0 and 86400000 ms");
+  return d;
+}
+
+void only_keys(const json& o, const std::string& where, std::initializer_list<const char*> keys) {
+  for (auto it = o.begin(); it != o.end(); ++it) {
+    bool known = false;
+    for (const char* k : keys) known = known || it.key() == k;
+    if (!known) fail(where, "unknown field \"" + it.key() + "\"");
+  }
+}
+
+Button get_button(const json& v, const std::string& where) {
+  if (v == "left") return Button::left;
+  if (v == "middle") return Button::middle;
+  if (v == "right") return Button::right;
+  fail(where, "\"button\" must be \"left\", \"middle\" or \"right\", got " + v.dump());
+}
+
+std::pair<int, int> get_point(const json& v, const std::string& where, const char* field) {
+  if (!v.is_array() || v.size() != 2)
+    fail(where, std::string("\"") + field + "\" must be [x, y]");
+  return {get_int(v[0], where, field, -kMaxWindow, kMaxWindow),
+          get_int(v[1], where, field, -kMaxWindow, kMaxWindow)};
+}
+
+Step parse_step(const json& s, const std::string& where) {
+  if (!s.is_object()) fail(where, "a step must be an object, got " + s.dump());
+  if (s.contains("capture")) {
+    only_keys(s, where + " (capture)", {"capture", "at_ms"});
+    const json& n = s["capture"];
+    if (!n.is_string() || n.get<std::string>().empty())
+      fail(where + " (capture)", "\"capture\" must be a non-empty name");
+    std::string name = n.get<std::string>();
+    for (char c : name)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+        fail(where + " (capture)", "capture names use only letters, digits, '_', '-' and '.': " +
+                                       n.dump());
+    if (name[0] == '.') fail(where + " (capture)", "a capture name cannot start with '.'");
+    Capture c{name, std::nullopt};
+    if (s.contains("at_ms")) c.at_ms = get_ms(s["at_ms"], where + " (capture)", "at_ms");
+    return c;
+  }
+  if (s.contains("key")) {
+    std::string w = where + " (key)";
+    only_keys(s, w, {"key", "repeat"});
+    if (!s["key"].is_string()) fail(w, "\"key\" must be a string");
+    Key k;
+    k.name = s["key"].get<std::string>();
+    k.code = key_code(k.name);
+    if (k.code < 0)
+      fail(w, "unknown key \"" + k.name +
+                  "\" (use LEFT, RIGHT, UP, DOWN, ESCAPE, SPACE, RETURN or one character)");
+    if (s.contains("repeat")) k.repeat = get_int(s["repeat"], w, "repeat", 1, kMaxRepeat);
+    return k;
+  }
+  if (s.contains("mouse")) {
+    std::string w = where + " (mouse)";
+    only_keys(s, w, {"mouse", "button", "x", "y"});
+    Mouse m;
+    if (s["mouse"] == "down") m.down = true;
+    else if (s["mouse"] == "up") m.down = false;
+    else fail(w, "\"mouse\" must be \"down\" or \"up\", got " + s["mouse"].dump());
+    if (!s.contains("x") || !s.contains("y")) fail(w, "needs \"x\" and \"y\"");
+    m.button = s.contains("button") ? get_button(s["button"], w) : Button::left;
+    m.x = get_int(s["x"], w, "x", -kMaxWindow, kMaxWindow);
+    m.y = get_int(s["y"], w, "y", -kMaxWindow, kMaxWindow);
+    return m;
+  }
+  if (s.contains("drag")) {
+    std::string w = where + " (drag)";
+    only_keys(s, w, {"drag"});
+    const json& d = s["drag"];
+    if (!d.is_object()) fail(w, "\"drag\" must be an object");
+    only_keys(d, w, {"button", "from", "to", "steps"});
+    if (!d.contains("from") || !d.contains("to")) fail(w, "needs \"from\" and \"to\"");
+    Drag g;
+    g.button = d.contains("button") ? get_button(d["button"], w) : Button::left;
+    std::tie(g.from_x, g.from_y) = get_point(d["from"], w, "from");
+    std::tie(g.to_x, g.to_y) = get_point(d["to"], w, "to");
+    if (d.contains("steps")) g.steps = get_int(d["steps"], w, "steps", 1, kMaxRepeat);
+    return g;
+  }
+  if (s.contains("idle")) {
+    only_keys(s, where + " (idle)", {"idle"});
+    return Idle{get_int(s["idle"], where + " (idle)", "idle", 0, 1000000)};
+  }
+  if (s.contains("wait_ms")) {
+    only_keys(s, where + " (wait_ms)", {"wait_ms"});
+    return Wait{get_ms(s["wait_ms"], where + " (wait_ms)", "wait_ms")};
+  }
+  if (s.contains("resize")) {
+    std::string w = where + " (resize)";
+    only_keys(s, w, {"resize"});
+    const json& r = s["resize"];
+    if (!r.is_array() || r.size() != 2) fail(w, "\"resize\" must be [width, height]");
+    return Resize{get_int(r[0], w, "width", 1, kMaxWindow), get_int(r[1], w, "height", 1, kMaxWindow)};
+  }
+  std::string first = s.empty() ? "(empty)" : s.begin().key();
+  fail(where, "unknown step \"" + first +
+                  "\" (expected capture, key, mouse, drag, idle, wait_ms or resize)");
+}
+
+}  // namespace
+
+int key_code(const std::string& name) {
+  static const std::map<std::string, int> named = {
+      {"LEFT", 0x25},   {"UP", 0x26},    {"RIGHT", 0x27},  {"DOWN", 0x28},
+      {"ESCAPE", 0x1B}, {"ESC", 0x1B},   {"SPACE", 0x20},  {"RETURN", 0x0D},
+      {"ENTER", 0x0D}};
+  if (auto it = named.find(name); it != named.end()) return it->second;
+  if (name.size() == 1 && static_cast<unsigned char>(name[0]) >= 0x20 &&
+      static_cast<unsigned char>(name[0]) < 0x7f)
+    return static_cast<unsigned char>(name[0]);
+  return -1;
+}
+
+int button_mask(Button b) {
+  switch (b) {
+    case Button::left: return 1;
+    case Button::right: return 2;
+    case Button::middle: return 4;
+  }
+  return 1;
+}
+
+const char* button_name(Button b) {
+  switch (b) {
+    case Button::left: return "left";
+    case Button::right: return "right";
+    case Button::middle: return "middle";
+  }
+  return "left";
+}
+
+Script parse(const json& j) {
+  if (!j.is_object()) throw std::invalid_argument("script: must be a JSON object");
+  only_keys(j, "script", {"window", "steps", "idle_tick_ms", "description"});
+  Script s;
+  if (j.contains("window")) {
+    const json& w = j["window"];
+    if (!w.is_object()) fail("script: \"window\"", "must be an object");
+    only_keys(w, "script: \"window\"", {"width", "height"});
+    if (!w.contains("width") || !w.contains("height"))
+      fail("script: \"window\"", "needs \"width\" and \"height\"");
+    s.window_width = get_int(w["width"], "script: \"window\"", "width", 1, kMaxWindow);
+    s.window_height = get_int(w["height"], "script: \"window\"", "height", 1, kMaxWindow);
+  }
+  if (j.contains("idle_tick_ms")) {
+    s.idle_tick_ms = get_ms(j["idle_tick_ms"], "script", "idle_tick_ms");
+    if (s.idle_tick_ms <= 0) fail("script", "\"idle_tick_ms\" must be positive");
+  }
+  if (!j.contains("steps")) fail("script", "needs \"steps\"");
+  if (!j["steps"].is_array()) fail("script", "\"steps\" must be an array");
+  if (j["steps"].size() > 100000) fail("script", "more than 100000 steps");
+  int i = 0;
+  for (const json& step : j["steps"]) s.steps.push_back(parse_step(step, "step " + std::to_string(++i)));
+  return s;
+}
+
+Script parse_text(const std::string& text) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(std::string("script: not valid JSON: ") + e.what());
+  }
+  return parse(j);
+}
+
+Script default_script() {
+  Script s;
+  s.steps.push_back(Capture{"initial", std::nullopt});
+  return s;
+}
+
+json to_json(const Script& s) {
+  json j;
+  if (s.window_width) j["window"] = {{"width", *s.window_width}, {"height", *s.window_height}};
+  j["idle_tick_ms"] = s.idle_tick_ms;
+  json steps = json::array();
+  for (const Step& st : s.steps) {
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, Capture>) {
+            json c = {{"capture", v.name}};
+            if (v.at_ms) c["at_ms"] = *v.at_ms;
+            steps.push_back(c);
+          } else if constexpr (std::is_same_v<T, Key>) {
+            steps.push_back({{"key", v.name}, {"repeat", v.repeat}});
+          } else if constexpr (std::is_same_v<T, Mouse>) {
+            steps.push_back({{"mouse", v.down ? "down" : "up"},
+                             {"button", button_name(v.button)}, {"x", v.x}, {"y", v.y}});
+          } else if constexpr (std::is_same_v<T, Drag>) {
+            steps.push_back({{"drag",
+                              {{"button", button_name(v.button)},
+                               {"from", {v.from_x, v.from_y}},
+                               {"to", {v.to_x, v.to_y}},
+                               {"steps", v.steps}}}});
+          } else if constexpr (std::is_same_v<T, Idle>) {
+            steps.push_back({{"idle", v.calls}});
+          } else if constexpr (std::is_same_v<T, Wait>) {
+            steps.push_back({{"wait_ms", v.ms}});
+          } else {
+            steps.push_back({{"resize", {v.width, v.height}}});
+          }
+        },
+        st);
+  }
+  j["steps"] = steps;
+  return j;
+}
+
+}  // namespace glgrade::script

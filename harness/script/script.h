@@ -1,0 +1,67 @@
+// The event script: what a person would do in front of the program's window, on a virtual clock.
+// Parsed once at the boundary (host side, to reject bad scripts with a message naming the step;
+// and again in the runner from the host's normalised copy). Format: docs/script.md.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace glgrade::script {
+
+enum class Button { left, middle, right };
+
+struct Capture {
+  std::string name;
+  std::optional<double> at_ms;  // what the window showed at that virtual time
+};
+struct Key {
+  int code = 0;          // aux key code (AUX_LEFT = 0x25, 'a' = 97 ...)
+  std::string name;      // as written in the script
+  int repeat = 1;
+};
+struct Mouse {
+  bool down = true;      // "down" or "up"
+  Button button = Button::left;
+  int x = 0, y = 0;      // window pixels, y down
+};
+struct Drag {
+  Button button = Button::left;
+  int from_x = 0, from_y = 0, to_x = 0, to_y = 0;
+  int steps = 8;         // intermediate moves between down and up
+};
+struct Idle {
+  int calls = 1;
+};
+struct Wait {
+  double ms = 0;
+};
+struct Resize {
+  int width = 0, height = 0;
+};
+
+using Step = std::variant<Capture, Key, Mouse, Drag, Idle, Wait, Resize>;
+
+struct Script {
+  std::optional<int> window_width, window_height;  // forces the window size
+  double idle_tick_ms = 10;  // virtual time one idle call takes at least
+  std::vector<Step> steps;
+};
+
+// Throws std::invalid_argument with a message naming the step ("step 3 (key): unknown key
+// \"LEFTT\"...").
+Script parse(const nlohmann::json& j);
+Script parse_text(const std::string& text);
+// The script used when none is given: one capture, "initial", after the first display.
+Script default_script();
+nlohmann::json to_json(const Script& s);
+
+// Aux key code for a script key name, or -1.
+int key_code(const std::string& name);
+int button_mask(Button b);  // AUX_LEFTBUTTON ...
+const char* button_name(Button b);
+
+}  // namespace glgrade::script
