@@ -32,8 +32,8 @@ bool OffscreenGL::open(int w, int h, std::string* error) {
   }
   ctx_ = ctx;
   if (!resize(w, h)) {
-    *error = "OSMesaMakeCurrent failed for a " + std::to_string(w) + "x" + std::to_string(h) +
-             " buffer";
+    *error =
+        "OSMesaMakeCurrent failed for a " + std::to_string(w) + "x" + std::to_string(h) + " buffer";
     return false;
   }
   return true;

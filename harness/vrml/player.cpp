@@ -127,8 +127,8 @@ int play(const Run& run) {
             if (!gl.resize(s.width, s.height)) {
               out.send({{"type", "fault"},
                         {"who", "grader"},
-                        {"message", "cannot resize the window to " + std::to_string(s.width) +
-                                        "x" + std::to_string(s.height)}});
+                        {"message", "cannot resize the window to " + std::to_string(s.width) + "x" +
+                                        std::to_string(s.height)}});
               _exit(2);
             }
           } else if constexpr (std::is_same_v<T, script::Wait>) {

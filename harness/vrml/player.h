@@ -9,9 +9,9 @@
 namespace glgrade::vrml {
 
 struct Run {
-  std::string scene_path;   // as given on the command line, relative to the submission folder
-  script::Script script;    // script::default_script() when none was given
-  int fd = 3;               // protocol::kResultFd
+  std::string scene_path;  // as given on the command line, relative to the submission folder
+  script::Script script;   // script::default_script() when none was given
+  int fd = 3;              // protocol::kResultFd
 };
 
 // Returns the process exit code: 0 after "end", 1 after a "fault" from the student's file, 2

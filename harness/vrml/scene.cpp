@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <GL/gl.h>
 #include <Inventor/SbViewportRegion.h>
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
@@ -15,12 +16,12 @@
 #include <Inventor/errors/SoDebugError.h>
 #include <Inventor/errors/SoReadError.h>
 #include <Inventor/fields/SoSFTime.h>
-#include <Inventor/nodes/SoCallback.h>
+#include <Inventor/lists/SoPathList.h>
 #include <Inventor/nodes/SoDirectionalLight.h>
+#include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <Inventor/sensors/SoSensorManager.h>
-#include <GL/gl.h>
 
 #include <algorithm>
 #include <cmath>
@@ -77,14 +78,9 @@ int line_of(const std::string& message) {
   return 0;
 }
 
-// The bound Background is drawn first, under everything, as a browser does; Coin would draw
-// it wherever it sits in the file, over whatever came before it (Background is usually last).
-void draw_background(void* data, SoAction* action) {
-  if (action->isOfType(SoGLRenderAction::getClassTypeId()))
-    static_cast<SoVRMLBackground*>(data)->GLRender(static_cast<SoGLRenderAction*>(action));
+json vec(const SbVec3f& v) {
+  return json::array({v[0], v[1], v[2]});
 }
-
-json vec(const SbVec3f& v) { return json::array({v[0], v[1], v[2]}); }
 
 }  // namespace
 
@@ -95,8 +91,6 @@ void Scene::init_coin() {
   static_cast<SoSFTime*>(SoDB::getGlobalField("realTime"))->setValue(SbTime(0.0));
   SoReadError::setHandlerCallback(on_read_error, nullptr);
   SoDebugError::setHandlerCallback(on_debug_error, nullptr);
-  // Backgrounds are drawn only by draw_background (above), never where they sit in the graph.
-  SoGLRenderAction::addMethod(SoVRMLBackground::getClassTypeId(), SoAction::nullAction);
 }
 
 Scene::~Scene() {
@@ -168,11 +162,6 @@ bool Scene::load(const std::string& path, LoadError* error) {
   root_->addChild(camera_);
   root_->addChild(headlight_);
   find_bindables();
-  if (background_) {
-    auto* cb = new SoCallback;
-    cb->setCallback(draw_background, background_);
-    root_->addChild(cb);
-  }
   root_->addChild(file_);
   file_->unref();  // root_ holds it now
   headlight_->on = headlight_on_;
@@ -220,9 +209,20 @@ void Scene::find_bindables() {
   }
   search.reset();
 
+  // Coin draws a Background behind everything wherever it sits (through the depth buffer
+  // state), but it draws every one, so the last would win; a browser shows only the first.
   search.setType(SoVRMLBackground::getClassTypeId());
+  search.setInterest(SoSearchAction::ALL);
   search.apply(file_);
-  if (SoPath* path = search.getPath()) background_ = static_cast<SoVRMLBackground*>(path->getTail());
+  const SoPathList& found = search.getPaths();
+  if (found.getLength() > 0) background_ = static_cast<SoVRMLBackground*>(found[0]->getTail());
+  std::vector<std::pair<SoGroup*, SoNode*>> unbound;
+  for (int i = 1; i < found.getLength(); ++i) {
+    SoNode* parent = found[i]->getNodeFromTail(1);
+    if (found[i]->getTail() != background_ && parent->isOfType(SoGroup::getClassTypeId()))
+      unbound.emplace_back(static_cast<SoGroup*>(parent), found[i]->getTail());
+  }
+  for (auto& [parent, bg] : unbound) parent->removeChild(bg);
 }
 
 void Scene::place_camera(int width, int height) {
@@ -289,6 +289,8 @@ void Scene::render(int width, int height) {
   glViewport(0, 0, width, height);
   glClearColor(0, 0, 0, 1);  // VRML's default background is black
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Coin assumes GL's depth test is on (its depth-buffer element starts "enabled" and only
+  // writes changes); GL starts with it off, and then later shapes paint over nearer ones.
   glEnable(GL_DEPTH_TEST);
   action_->setViewportRegion(SbViewportRegion(width, height));
   action_->apply(root_);

@@ -3,12 +3,12 @@
 // behind everything, all drawn by Coin3D into the current GL context on a virtual clock.
 #pragma once
 
-#include <string>
-#include <vector>
-
 #include <Inventor/SbRotation.h>
 #include <Inventor/SbVec3f.h>
+
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 class SoGLRenderAction;
 class SoNode;
@@ -60,19 +60,19 @@ class Scene {
   void place_camera(int width, int height);
   void fit_clipping_planes();
 
-  SoSeparator* root_ = nullptr;       // camera, headlight, background callback, file
-  SoSeparator* file_ = nullptr;       // the file's top-level nodes
+  SoSeparator* root_ = nullptr;  // camera, headlight, file
+  SoSeparator* file_ = nullptr;  // the file's top-level nodes
   SoPerspectiveCamera* camera_ = nullptr;
   SoDirectionalLight* headlight_ = nullptr;
   SoVRMLBackground* background_ = nullptr;  // the bound one: first in the file
   bool has_viewpoint_ = false;              // the file has a Viewpoint: it is bound
-  SbVec3f viewpoint_position_;               // in world coordinates
+  SbVec3f viewpoint_position_;              // in world coordinates
   SbRotation viewpoint_orientation_;
   float viewpoint_fov_ = 0.785398f;
   SoGLRenderAction* action_ = nullptr;
   bool camera_placed_ = false;
   bool headlight_on_ = true;
-  float near_limit_ = 0.125f;  // NavigationInfo avatarSize[0] / 2, as browsers clip
+  float near_limit_ = 0.125f;   // NavigationInfo avatarSize[0] / 2, as browsers clip
   float visibility_limit_ = 0;  // NavigationInfo visibilityLimit; 0 = none
   std::string version_;
   std::string viewpoint_description_;

@@ -3,10 +3,9 @@
 // how often they are USEd, and the shape of every IndexedFaceSet.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 class SoNode;
 

@@ -13,9 +13,15 @@ Shape {
 }
 )";
 
-bool reddish(std::array<int, 4> p) { return p[0] > 150 && p[1] < 40 && p[2] < 40; }
-bool greenish(std::array<int, 4> p) { return p[1] > 150 && p[0] < 40 && p[2] < 40; }
-bool black(std::array<int, 4> p) { return p[0] == 0 && p[1] == 0 && p[2] == 0; }
+bool reddish(std::array<int, 4> p) {
+  return p[0] > 150 && p[1] < 40 && p[2] < 40;
+}
+bool greenish(std::array<int, 4> p) {
+  return p[1] > 150 && p[0] < 40 && p[2] < 40;
+}
+bool black(std::array<int, 4> p) {
+  return p[0] == 0 && p[1] == 0 && p[2] == 0;
+}
 
 // Counts the pixels of a colour class in the columns [x0, x1).
 template <typename Pred>
@@ -103,6 +109,41 @@ TEST(VrmlRender, BackgroundSkyColourIsBehindTheSceneEvenWhenWrittenLast) {
   EXPECT_TRUE(reddish(pixel(f, 200, 200)));
 }
 
+TEST(VrmlRender, OnlyTheFirstBackgroundIsShownAsABrowserBindsIt) {
+  Submission s;
+  s.write("two.wrl", R"(#VRML V2.0 utf8
+Background { skyColor [ 0 0 1 ] }
+Group { children [ Background { skyColor [ 0 1 0 ] } Shape { geometry Box { } } ] }
+Background { skyColor [ 1 1 0 ] }
+)");
+  Result r = run_vrml(s.dir(), "two.wrl");
+  ASSERT_EQ(r.exit_code, 0);
+  const Message& f = only_frame(r);
+  auto p = pixel(f, 0, 0);
+  EXPECT_EQ(p[0], 0);
+  EXPECT_EQ(p[1], 0);
+  EXPECT_EQ(p[2], 255);
+  EXPECT_EQ(f.header["trace"]["nodes"]["Background"], 3);  // the trace still shows the file
+}
+
+TEST(VrmlRender, NearerShapeHidesAFartherOneWhicheverIsWrittenFirst) {
+  // A small green box in front of a big red one; written near-first, so without a depth test
+  // the far box would paint over it.
+  Submission s;
+  s.write("depth.wrl", R"(#VRML V2.0 utf8
+Viewpoint { position 0 0 10 }
+Transform { translation 0 0 2 children [ Shape {
+  appearance Appearance { material Material { diffuseColor 0 1 0 } } geometry Box { } } ] }
+Transform { translation 0 0 -2 children [ Shape {
+  appearance Appearance { material Material { diffuseColor 1 0 0 } } geometry Box { size 6 6 1 } } ] }
+)");
+  Result r = run_vrml(s.dir(), "depth.wrl");
+  ASSERT_EQ(r.exit_code, 0);
+  const Message& f = only_frame(r);
+  EXPECT_TRUE(greenish(pixel(f, 200, 200)));
+  EXPECT_TRUE(reddish(pixel(f, 200, 100)));
+}
+
 TEST(VrmlRender, HeadlightLightsTheSceneUnlessNavigationInfoTurnsItOff) {
   Submission s;
   s.write("on.wrl", kRedBox);
@@ -124,7 +165,8 @@ TEST(VrmlRender, ReversedCubeFaceFacingTheViewerDisappears) {
 Shape { geometry IndexedFaceSet {
   coord Coordinate { point [ -1 1 1, 1 1 1, 1 1 -1, -1 1 -1, -1 -1 1, 1 -1 1, 1 -1 -1, -1 -1 -1 ] }
   coordIndex [ 0, 1, 2, 3, -1
-    7, 6, 5, 4, -1, )") + front + R"(, -1, 1, 5, 6, 2, -1, 2, 6, 7, 3, -1, 3, 7, 4, 0 ]
+    7, 6, 5, 4, -1, )") +
+           front + R"(, -1, 1, 5, 6, 2, -1, 2, 6, 7, 3, -1, 3, 7, 4, 0 ]
 } }
 )";
   };
