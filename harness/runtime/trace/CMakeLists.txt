@@ -3,8 +3,10 @@
 #
 # Both libraries are OBJECT libraries on purpose: nothing in the runner references the wrappers
 # (only the student's .so does, at dlopen time), so from a static archive the linker would drop
-# them. Link them directly into the runner executable, which must export its symbols
-# (ENABLE_EXPORTS / -rdynamic).
+# them. Link BOTH directly into the binary that exports them to the student's .so (the runtime
+# shared library, or an executable with ENABLE_EXPORTS): object libraries do not bring in the
+# objects of the object libraries they link to. glgrade::trace::unexported_wrappers() checks it.
+# Whatever links glgrade_rt_trace must define glgrade_rt_on_flush (the runtime core does).
 
 # The system interpreter: the build must not depend on a developer's Python setup.
 find_program(GLGRADE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
