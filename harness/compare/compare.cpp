@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 
 #include "harness/compare/colour.h"
@@ -105,8 +106,11 @@ Pair measure_pair(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& care,
 void measure_colour(const cv::Mat& ref, const cv::Mat& sub, const Pair& p, Result& r) {
   double sum = 0, mismatch_sum = 0, peak = 0;
   int64_t n = 0, mismatch_n = 0;
-  uint32_t last_a = 0xFFFFFFFF, last_b = 0xFFFFFFFF;
-  double last = 0;
+  // Lit and Gouraud-shaded labs repeat a few hundred colour pairs many times over; CIEDE2000
+  // costs ~100 ns, so a small direct-mapped cache of pair -> difference pays for itself.
+  constexpr int kCacheBits = 12;
+  std::vector<uint64_t> cache_key(1 << kCacheBits, ~uint64_t{0});
+  std::vector<double> cache_value(1 << kCacheBits);
   for (int y = 0; y < ref.rows; ++y) {
     const uint8_t *a = ref.ptr<uint8_t>(y), *b = sub.ptr<uint8_t>(y);
     const uint8_t *fa = p.fg_ref.ptr<uint8_t>(y), *fb = p.fg_sub.ptr<uint8_t>(y),
@@ -116,16 +120,18 @@ void measure_colour(const cv::Mat& ref, const cv::Mat& sub, const Pair& p, Resul
       ++n;
       const uint32_t ka = a[0] | a[1] << 8 | a[2] << 16, kb = b[0] | b[1] << 8 | b[2] << 16;
       if (ka == kb) continue;
-      // Flat-shaded labs repeat the same colour pair along a run: reuse the last result.
-      if (ka != last_a || kb != last_b) {
-        last = ciede2000(srgb8_to_lab(a[0], a[1], a[2]), srgb8_to_lab(b[0], b[1], b[2]));
-        last_a = ka;
-        last_b = kb;
+      const uint64_t key = uint64_t(ka) << 24 | kb;
+      const size_t slot = (key * 0x9E3779B97F4A7C15ull) >> (64 - kCacheBits);
+      if (cache_key[slot] != key) {
+        cache_key[slot] = key;
+        cache_value[slot] =
+            ciede2000(srgb8_to_lab(a[0], a[1], a[2]), srgb8_to_lab(b[0], b[1], b[2]));
       }
-      sum += last;
-      peak = std::max(peak, last);
+      const double d = cache_value[slot];
+      sum += d;
+      peak = std::max(peak, d);
       if (e[x]) {
-        mismatch_sum += last;
+        mismatch_sum += d;
         ++mismatch_n;
       }
     }
@@ -255,7 +261,7 @@ Comparison compare_images(const cv::Mat& ref_in, const cv::Mat& sub_in, const Se
   const SsimResult ss = ssim_rgb(ref, psub, primary.dev.changed);
   r.ssim = ss.mean;
   r.ssim_channels = ss.channel;
-  FlipResult fl = flip_ldr(ref, psub, s.ppd, primary.dev.changed);
+  FlipResult fl = flip_ldr(ref, psub, s.ppd, primary.dev.changed, s.evidence);
   r.flip_mean = fl.mean;
   r.flip_q1 = fl.weighted_q1;
   r.flip_median = fl.weighted_median;

@@ -35,7 +35,8 @@ inline void linear_to_xyz(float r, float g, float b, float& x, float& y, float& 
   z = 0.0193339f * r + 0.1191920f * g + 0.9503041f * b;
 }
 
-// Cube root for t in [0, 2]: exponent-halving guess plus Newton steps, ~1e-7 relative.
+// Cube root for t in [0, 2]: exponent-thirding guess plus two Newton steps, ~1e-5 relative,
+// far below what the 8-bit inputs resolve.
 inline float fast_cbrt(float t) {
   if (t <= 0.0f) return 0.0f;
   uint32_t i;
@@ -43,7 +44,7 @@ inline float fast_cbrt(float t) {
   i = i / 3 + 709921077u;
   float y;
   std::memcpy(&y, &i, 4);
-  for (int k = 0; k < 3; ++k) y = (2.0f * y + t / (y * y)) * (1.0f / 3.0f);
+  for (int k = 0; k < 2; ++k) y = (2.0f * y + t / (y * y)) * (1.0f / 3.0f);
   return y;
 }
 
@@ -189,15 +190,28 @@ inline void filtered_to_hunt(float Y, float Cx, float Cz, float& L, float& A, fl
 
 }  // namespace
 
-FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv::Mat& changed) {
+FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv::Mat& changed,
+                    bool want_map) {
   CV_Assert(ref.type() == CV_8UC4 && sub.type() == CV_8UC4 && ref.size() == sub.size());
   FlipResult res;
-  res.map = cv::Mat::zeros(ref.size(), CV_32F);
+  if (want_map) res.map = cv::Mat::zeros(ref.size(), CV_32F);
   if (ref.empty()) return res;
   std::array<float, 256> lut;
   for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(i / 255.0f);
   const Kernels k = make_kernels(ppd);
   const float knee = kPc * k.cmax;
+  // Pixels farther than the widest kernel radius from any change have error exactly 0; inside
+  // a dirty tile most pixels are such, so the per-pixel colour maths is skipped for them.
+  cv::Mat near;
+  if (!changed.empty()) {
+    const int d = 2 * k.margin + 1;
+    cv::dilate(changed, near, cv::getStructuringElement(cv::MORPH_RECT, {d, d}));
+  }
+  // Weighted percentiles from a fine histogram: sorting every error would cost more than FLIP.
+  constexpr int kBins = 4096;
+  std::vector<double> weight(kBins, 0.0);
+  double total = 0;
+  float peak = 0;
   for_each_dirty_span(ref.size(), changed, k.margin, [&](cv::Rect inner, cv::Rect outer) {
     const Planes pr = to_ycxcz(ref(outer), lut), ps = to_ycxcz(sub(outer), lut);
     const cv::Mat ry = csf_filter(pr.y, k.colour[0]), rx = csf_filter(pr.cx, k.colour[1]),
@@ -208,37 +222,33 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
     const int ox = inner.x - outer.x, oy = inner.y - outer.y;
     for (int r = 0; r < inner.height; ++r) {
       const int o = oy + r;
-      float* out = res.map.ptr<float>(inner.y + r) + inner.x;
+      const uint8_t* skip = near.empty() ? nullptr : near.ptr<uint8_t>(inner.y + r) + inner.x;
+      float* out = want_map ? res.map.ptr<float>(inner.y + r) + inner.x : nullptr;
+      const float *p_ry = ry.ptr<float>(o) + ox, *p_rx = rx.ptr<float>(o) + ox,
+                  *p_rz = rz.ptr<float>(o) + ox, *p_sy = sy.ptr<float>(o) + ox,
+                  *p_sx = sx.ptr<float>(o) + ox, *p_sz = sz.ptr<float>(o) + ox;
+      const float *p_re = fr.edge.ptr<float>(o) + ox, *p_se = fs.edge.ptr<float>(o) + ox,
+                  *p_rp = fr.point.ptr<float>(o) + ox, *p_sp = fs.point.ptr<float>(o) + ox;
       for (int i = 0; i < inner.width; ++i) {
-        const int c = ox + i;
+        if (skip && !skip[i]) continue;
         float l1, a1, b1, l2, a2, b2;
-        filtered_to_hunt(ry.at<float>(o, c), rx.at<float>(o, c), rz.at<float>(o, c), l1, a1, b1);
-        filtered_to_hunt(sy.at<float>(o, c), sx.at<float>(o, c), sz.at<float>(o, c), l2, a2, b2);
-        const float e = std::pow(hyab(l1, a1, b1, l2, a2, b2), kQc);
+        filtered_to_hunt(p_ry[i], p_rx[i], p_rz[i], l1, a1, b1);
+        filtered_to_hunt(p_sy[i], p_sx[i], p_sz[i], l2, a2, b2);
+        const float dist = hyab(l1, a1, b1, l2, a2, b2);
+        if (dist <= 0.0f) continue;
+        const float e = std::pow(dist, kQc);
         float colour = e < knee ? e * (kPt / knee) : kPt + (e - knee) / (k.cmax - knee) * (1 - kPt);
         colour = std::min(colour, 1.0f);
-        if (colour <= 0.0f) continue;
-        const float de = std::abs(fr.edge.at<float>(o, c) - fs.edge.at<float>(o, c));
-        const float dp = std::abs(fr.point.at<float>(o, c) - fs.point.at<float>(o, c));
+        const float de = std::abs(p_re[i] - p_se[i]), dp = std::abs(p_rp[i] - p_sp[i]);
         const float feature = std::sqrt(std::max(de, dp) * float(M_SQRT1_2));
-        out[i] = std::pow(colour, 1.0f - std::min(feature, 1.0f));
+        const float err = std::pow(colour, 1.0f - std::min(feature, 1.0f));
+        if (out) out[i] = err;
+        weight[std::min(kBins - 1, int(err * kBins))] += err;
+        total += err;
+        peak = std::max(peak, err);
       }
     }
   });
-  // Weighted percentiles from a fine histogram: sorting every error would cost more than FLIP.
-  constexpr int kBins = 4096;
-  std::vector<double> weight(kBins, 0.0);
-  double total = 0;
-  float peak = 0;
-  for (int r = 0; r < res.map.rows; ++r) {
-    const float* p = res.map.ptr<float>(r);
-    for (int i = 0; i < res.map.cols; ++i) {
-      if (p[i] <= 0) continue;
-      weight[std::min(kBins - 1, int(p[i] * kBins))] += p[i];
-      total += p[i];
-      peak = std::max(peak, p[i]);
-    }
-  }
   res.mean = total / double(ref.total());
   res.max = peak;
   if (total > 0) {

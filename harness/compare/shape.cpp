@@ -1,6 +1,7 @@
 #include "harness/compare/shape.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
@@ -107,22 +108,33 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
     const cv::Point2d p = cv::phaseCorrelate(af, bf);
     guesses.emplace_back(cvRound(p.x * f), cvRound(p.y * f));
   }
-  for (const cv::Point g : guesses) {
-    for (int dy = -2; dy <= 2; ++dy) {
-      for (int dx = -2; dx <= 2; ++dx) {
-        // Candidates just past max_offset are scored too, so that a shift beyond the range
-        // is recognised as such instead of being reported as one clamped to its edge.
-        const cv::Point d(g.x + dx, g.y + dy);
-        if (std::abs(d.x) > max_offset + 2 || std::abs(d.y) > max_offset + 2) continue;
-        const int64_t cost = disagreement(fg_ref, fg_sub, box_ref, box_sub, d);
-        const bool closer = std::abs(d.x) + std::abs(d.y) < std::abs(best.dx) + std::abs(best.dy);
-        if (cost < best.disagreement_at_offset || (cost == best.disagreement_at_offset && closer)) {
-          best.dx = d.x;
-          best.dy = d.y;
-          best.disagreement_at_offset = cost;
-        }
+  // Hill-climb from the better guess. Candidates just past max_offset are scored too, so a
+  // shift beyond the range is recognised as such instead of being clamped to its edge.
+  const int limit = max_offset + 2;
+  auto score = [&](cv::Point d) {
+    if (std::abs(d.x) > limit || std::abs(d.y) > limit) return INT64_MAX;
+    return disagreement(fg_ref, fg_sub, box_ref, box_sub, d);
+  };
+  auto consider = [&](cv::Point d, int64_t cost) {
+    const bool closer = std::abs(d.x) + std::abs(d.y) < std::abs(best.dx) + std::abs(best.dy);
+    if (cost < best.disagreement_at_offset || (cost == best.disagreement_at_offset && closer)) {
+      best.dx = d.x;
+      best.dy = d.y;
+      best.disagreement_at_offset = cost;
+      return true;
+    }
+    return false;
+  };
+  for (const cv::Point g : guesses) consider(g, score(g));
+  for (int step = 0; step < 4 * limit; ++step) {
+    const cv::Point centre(best.dx, best.dy);
+    bool moved = false;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx || dy) moved |= consider(centre + cv::Point(dx, dy), score(centre + cv::Point(dx, dy)));
       }
     }
+    if (!moved) break;
   }
   const bool in_range = std::abs(best.dx) <= max_offset && std::abs(best.dy) <= max_offset;
   if (!in_range || 4 * best.disagreement_at_offset > 3 * best.disagreement_at_zero) {

@@ -1,0 +1,6 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc quality)
+add_executable(compare_bench compare_bench.cpp scene.cpp)
+target_link_libraries(compare_bench PRIVATE glgrade_compare opencv_quality)
+# The end-to-end rows run the standalone CLI beside ImageMagick's `compare`.
+target_compile_definitions(compare_bench PRIVATE GLGRADE_COMPARE_EXE="$<TARGET_FILE:glgrade-compare>")
+add_dependencies(compare_bench glgrade-compare)
