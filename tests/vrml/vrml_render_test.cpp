@@ -94,6 +94,29 @@ Transform { translation 0 0 10 children [ Viewpoint { position 0 0 0 } ] }
   EXPECT_NEAR(pos[2].get<double>(), 10.0, 1e-4);
 }
 
+TEST(VrmlRender, FieldOfViewSpansTheSmallerWindowSide) {
+  // VRML97: fieldOfView is the angle across the smaller side. A 2-unit box whose front is 9
+  // units away spans 200 * (1/9) / tan(0.3927) = 53.7 px of a 200 px side, tall or wide; an
+  // angle taken across the height alone would make it 107 px wide in the tall window.
+  Submission s;
+  s.write("fov.wrl", R"(#VRML V2.0 utf8
+Viewpoint { position 0 0 10 fieldOfView 0.785398 }
+Shape { appearance Appearance { material Material { emissiveColor 1 0 0 } } geometry Box { } }
+)");
+  s.write("s.json", R"({"window": {"width": 200, "height": 400}, "steps": [
+    {"capture": "tall"}, {"resize": [400, 200]}, {"capture": "wide"}]})");
+  Result r = run_vrml(s.dir(), "fov.wrl", "s.json");
+  ASSERT_EQ(r.exit_code, 0);
+  for (const Message* f : r.of_type("frame")) {
+    int w = f->header["width"], h = f->header["height"];
+    int across = 0, down = 0;
+    for (int x = 0; x < w; ++x) across += pixel(*f, x, h / 2)[0] > 128;
+    for (int y = 0; y < h; ++y) down += pixel(*f, w / 2, y)[0] > 128;
+    EXPECT_NEAR(across, 54, 3) << f->header["name"];
+    EXPECT_NEAR(down, 54, 3) << f->header["name"];
+  }
+}
+
 TEST(VrmlRender, BackgroundSkyColourIsBehindTheSceneEvenWhenWrittenLast) {
   Submission s;
   s.write("bg.wrl", std::string(kRedBox) + "Background { skyColor [ 0 0 1 ] }\n");
