@@ -2,6 +2,7 @@
 // and wide strings; pixel-store state neither trusted nor disturbed; lists in the program's.
 #include <GL/glaux.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -51,6 +52,19 @@ TEST_F(FontTest, StringDrawsRightOfTheRasterPositionAndAdvancesIt) {
   EXPECT_LE(b.height(), 12);
   EXPECT_GT(RasterX(), 10 + 5);
   EXPECT_LT(RasterX(), 10 + 14);
+}
+
+TEST_F(FontTest, RasterPositionIsOnTheBaseline) {
+  auxDrawStrA("p");  // a descender reaches below the baseline, the bowl sits on it
+  const PixelBox b = LitBounds();
+  EXPECT_LE(b.y0, 58);
+  EXPECT_GE(b.y1, 65);
+  int bowl_bottom = kSize;
+  for (int y = 0; y < kSize; y++)
+    for (int x = b.x0 + 3; x <= b.x1; x++)
+      if (Lit(x, y)) bowl_bottom = std::min(bowl_bottom, y);
+  EXPECT_GE(bowl_bottom, 59);
+  EXPECT_LE(bowl_bottom, 61);
 }
 
 TEST_F(FontTest, LongerStringIsWider) {

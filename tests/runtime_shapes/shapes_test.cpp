@@ -130,6 +130,14 @@ TEST_F(ShapesTest, ShapeListIsBuiltOnceAndReplayed) {
   EXPECT_EQ(CountLists(), 3);
 }
 
+TEST_F(ShapesTest, ShapeIsRebuiltWhenTheProgramDeletedItsList) {
+  auxSolidSphere(1.0);
+  glDeleteLists(1, 100);
+  Clear();
+  auxSolidSphere(1.0);
+  EXPECT_TRUE(Lit(64, 64));
+}
+
 TEST_F(ShapesTest, ProgramListNamesAreNotTaken) {
   const GLuint mine = glGenLists(1);
   glNewList(mine, GL_COMPILE);

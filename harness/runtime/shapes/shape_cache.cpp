@@ -34,8 +34,13 @@ void DrawCached(Model model, const Params& params, const std::function<void()>& 
   auto& cache = Cache();
   const Key key{model, params[0], params[1], params[2]};
   if (auto it = cache.find(key); it != cache.end()) {
-    glCallList(it->second);
-    return;
+    // A program that deletes lists it did not make (glDeleteLists(1, 100) at cleanup) gets
+    // the shape rebuilt rather than silently missing.
+    if (glIsList(it->second)) {
+      glCallList(it->second);
+      return;
+    }
+    cache.erase(it);
   }
   if (CompilingProgramList() || cache.size() >= kMaxCachedLists) {
     draw();
