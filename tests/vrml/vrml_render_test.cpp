@@ -56,17 +56,18 @@ TEST(VrmlRender, RedBoxWithoutViewpointIsFramedAtTheCentreOnBlack) {
   EXPECT_EQ(f.header["state"]["camera"]["source"], "view_all");
 }
 
-TEST(VrmlRender, FileViewpointFromPlusXShowsMinusZOnTheRight) {
-  // Seen from +x looking down -x, world -z is to the viewer's right and +z to the left. The
-  // default camera (from +z) would put both objects on one vertical line instead.
-  Submission s;
-  s.write("vp.wrl", R"(#VRML V2.0 utf8
-Viewpoint { position 10 0 0 orientation 0 1 0 1.5708 fieldOfView 0.785398 description "side" }
+const char* kSphereAndBoxOnTheZAxis = R"(
 Transform { translation 0 0 -2 children [
   Shape { appearance Appearance { material Material { diffuseColor 0 1 0 } } geometry Sphere { } } ] }
 Transform { translation 0 0 2 children [
   Shape { appearance Appearance { material Material { diffuseColor 1 0 0 } } geometry Box { } } ] }
-)");
+)";
+
+// Seen from +x looking down -x, world -z is to the viewer's right and +z to the left. The
+// default camera (from +z) would put both objects on one vertical line instead.
+void expect_seen_from_plus_x(const std::string& viewpoint) {
+  Submission s;
+  s.write("vp.wrl", "#VRML V2.0 utf8\n" + viewpoint + kSphereAndBoxOnTheZAxis);
   Result r = run_vrml(s.dir(), "vp.wrl");
   ASSERT_EQ(r.exit_code, 0);
   const Message& f = only_frame(r);
@@ -75,7 +76,20 @@ Transform { translation 0 0 2 children [
   EXPECT_GT(count_in_columns(f, 0, 200, reddish), 500);
   EXPECT_EQ(count_in_columns(f, 200, 400, reddish), 0);
   EXPECT_EQ(f.header["state"]["camera"]["source"], "Viewpoint");
-  EXPECT_EQ(f.header["state"]["camera"]["description"], "side");
+  auto pos = f.header["state"]["camera"]["position"];
+  EXPECT_NEAR(pos[0].get<double>(), 10.0, 1e-3);
+  EXPECT_NEAR(pos[2].get<double>(), 0.0, 1e-3);
+}
+
+TEST(VrmlRender, FileViewpointFromPlusXShowsMinusZOnTheRight) {
+  expect_seen_from_plus_x(
+      "Viewpoint { position 10 0 0 orientation 0 1 0 1.5708 description \"side\" }\n");
+}
+
+TEST(VrmlRender, ViewpointUnderARotatedTransformTurnsWithIt) {
+  // The default Viewpoint (at +z, looking -z) carried round a quarter turn about y.
+  expect_seen_from_plus_x(
+      "Transform { rotation 0 1 0 1.5708 children [ Viewpoint { position 0 0 10 } ] }\n");
 }
 
 TEST(VrmlRender, ViewpointInsideATransformIsPlacedByIt) {
