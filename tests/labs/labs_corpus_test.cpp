@@ -1,0 +1,367 @@
+// Runs every program of reference_labs/ (the lab programs and the Red Book aux examples) through
+// `glgrade run` under its event script and checks what the grader would rely on: the run ends
+// the way the script says, every capture arrives, no frame is blank, and for a handful of
+// programs a pixel of known colour is where the program puts it.
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kLabs = REFERENCE_LABS_DIR;
+
+struct Program {
+  std::string rel;              // e.g. "lab02/patrat.c"
+  fs::path source, script;
+  std::vector<fs::path> data;   // the .bmp files of the program's folder
+};
+
+void PrintTo(const Program& p, std::ostream* os) { *os << p.rel; }
+
+std::vector<Program> discover() {
+  std::vector<Program> out;
+  if (!fs::is_directory(kLabs)) return out;
+  for (const auto& dir : fs::directory_iterator(kLabs)) {
+    if (!dir.is_directory()) continue;
+    std::vector<fs::path> bmps;
+    for (const auto& f : fs::directory_iterator(dir.path()))
+      if (f.path().extension() == ".bmp") bmps.push_back(f.path());
+    std::sort(bmps.begin(), bmps.end());
+    for (const auto& f : fs::directory_iterator(dir.path())) {
+      const auto ext = f.path().extension();
+      if (ext != ".c" && ext != ".cpp" && ext != ".wrl") continue;
+      Program p;
+      p.source = f.path();
+      p.script = fs::path(f.path()).replace_extension(".script.json");
+      p.rel = fs::relative(f.path(), kLabs).generic_string();
+      if (ext != ".wrl") p.data = bmps;
+      out.push_back(p);
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const Program& a, const Program& b) { return a.rel < b.rel; });
+  return out;
+}
+
+Program program(const std::string& rel) {
+  for (auto& p : discover())
+    if (p.rel == rel) return p;
+  ADD_FAILURE() << "no such program in reference_labs: " << rel;
+  return {};
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nullptr;
+  try {
+    return json::parse(in);
+  } catch (const json::exception&) {
+    return nullptr;
+  }
+}
+
+struct RunResult {
+  int exit_status = -1;
+  fs::path out;
+  json report;  // run.json, null if absent or unreadable
+  std::string log() const {
+    std::ifstream in(out / "glgrade.log");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }
+};
+
+std::string safe_name(const std::string& rel) {
+  std::string s = rel;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+RunResult run_glgrade(const Program& p) {
+  RunResult r;
+  r.out = fs::path(testing::TempDir()) / "glgrade_labs" / safe_name(p.rel);
+  fs::remove_all(r.out);
+  fs::create_directories(r.out);
+  std::vector<std::string> args = {GLGRADE_BIN, "run", p.source.string()};
+  for (const auto& d : p.data) args.push_back(d.string());
+  args.insert(args.end(), {"--script", p.script.string(), "--out", r.out.string(), "--no-sandbox"});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  const std::string log = (r.out / "glgrade.log").string();
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid;
+  int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) return r;
+  int status = 0;
+  if (waitpid(pid, &status, 0) == pid && WIFEXITED(status)) r.exit_status = WEXITSTATUS(status);
+  r.report = read_json(r.out / "run.json");
+  return r;
+}
+
+std::vector<std::string> script_captures(const json& script) {
+  std::vector<std::string> names;
+  for (const auto& s : script["steps"])
+    if (s.contains("capture")) names.push_back(s["capture"].get<std::string>());
+  return names;
+}
+
+fs::path capture_file(const RunResult& r, const std::string& name) {
+  if (!r.report.is_object() || !r.report.contains("captures")) return {};
+  for (const auto& c : r.report["captures"]) {
+    if (c.value("name", "") != name) continue;
+    fs::path f = c.value("file", "");
+    return f.is_absolute() ? f : r.out / f;
+  }
+  return {};
+}
+
+std::string capture_sha(const RunResult& r, const std::string& name) {
+  for (const auto& c : r.report["captures"])
+    if (c.value("name", "") == name) return c.value("sha256", "");
+  return {};
+}
+
+bool uniform(const cv::Mat& img) {
+  std::vector<cv::Mat> ch;
+  cv::split(img, ch);
+  for (const auto& c : ch) {
+    double lo, hi;
+    cv::minMaxLoc(c, &lo, &hi);
+    if (lo != hi) return false;
+  }
+  return true;
+}
+
+// Captures that may be one colour by design; lab 11's blend pairs: (GL_DST_COLOR, GL_ZERO) over
+// black is black; pairs 7 and 8 depend on destination alpha and have their own probe below.
+const std::map<std::string, std::set<std::string>> kUniformByDesign = {
+    {"lab11/app1_amestec.c", {"pair_4", "pair_7", "pair_8"}},
+};
+
+std::string describe(const RunResult& r) {
+  std::string s = "exit status " + std::to_string(r.exit_status) + "\n";
+  if (r.report.is_object()) {
+    for (const char* k : {"verdict", "verdict_detail", "outcome", "error", "fault", "compile"})
+      if (r.report.contains(k)) s += std::string(k) + ": " + r.report[k].dump() + "\n";
+  } else {
+    s += "no readable run.json\n";
+  }
+  return s + "glgrade log:\n" + r.log();
+}
+
+class ReferenceLabs : public testing::TestWithParam<Program> {};
+
+TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
+  const Program& p = GetParam();
+  const json script = read_json(p.script);
+  ASSERT_TRUE(script.is_object()) << "missing or invalid " << p.script;
+  const RunResult r = run_glgrade(p);
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+
+  // "finished": every step ran, including a closing ESCAPE; "exited" would mean the program
+  // quit before its script was done.
+  EXPECT_EQ(r.report.value("outcome", ""), "finished") << describe(r);
+  EXPECT_EQ(r.report.value("verdict", ""), "ok") << describe(r);
+
+  std::vector<std::string> got;
+  for (const auto& c : r.report.value("captures", json::array())) got.push_back(c.value("name", ""));
+  ASSERT_EQ(got, script_captures(script)) << describe(r);
+
+  const auto exempt = kUniformByDesign.count(p.rel) ? kUniformByDesign.at(p.rel) : std::set<std::string>{};
+  for (const auto& c : r.report["captures"]) {
+    const std::string name = c.value("name", "");
+    const fs::path f = capture_file(r, name);
+    const cv::Mat img = cv::imread(f.string(), cv::IMREAD_COLOR);
+    ASSERT_FALSE(img.empty()) << name << ": cannot read " << f;
+    EXPECT_EQ(img.cols, c.value("width", -1)) << name;
+    EXPECT_EQ(img.rows, c.value("height", -1)) << name;
+    EXPECT_EQ(c.value("sha256", "").size(), 64u) << name;
+    if (!exempt.count(name)) EXPECT_FALSE(uniform(img)) << name << " is a single colour: " << f;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, ReferenceLabs, testing::ValuesIn(discover()),
+                         [](const testing::TestParamInfo<Program>& i) { return safe_name(i.param.rel); });
+
+TEST(ReferenceLabsCorpus, HasEveryLabAndTheTextbookExamples) {
+  std::set<std::string> dirs;
+  for (const auto& p : discover()) {
+    dirs.insert(p.rel.substr(0, p.rel.find('/')));
+    EXPECT_TRUE(fs::exists(p.script)) << p.rel << " has no event script";
+  }
+  for (const char* d : {"lab01", "lab02", "lab03", "lab04", "lab05", "lab06", "lab07", "lab08",
+                        "lab09", "lab10", "lab11", "lab12", "redbook"})
+    EXPECT_TRUE(dirs.count(d)) << d;
+}
+
+// --- pixel probes --------------------------------------------------------------------------
+
+struct Rgb {
+  int r, g, b;
+};
+
+std::ostream& operator<<(std::ostream& os, const Rgb& c) {
+  return os << "(" << c.r << ", " << c.g << ", " << c.b << ")";
+}
+
+Rgb pixel(const RunResult& r, const std::string& capture, int x, int y) {
+  const fs::path f = capture_file(r, capture);
+  const cv::Mat img = cv::imread(f.string(), cv::IMREAD_COLOR);
+  if (img.empty() || x >= img.cols || y >= img.rows) {
+    ADD_FAILURE() << "capture " << capture << " missing or too small: " << f << "\n" << describe(r);
+    return {-1, -1, -1};
+  }
+  const auto v = img.at<cv::Vec3b>(y, x);  // OpenCV stores BGR
+  return {v[2], v[1], v[0]};
+}
+
+bool near(const Rgb& c, int r, int g, int b, int tol = 6) {
+  return std::abs(c.r - r) <= tol && std::abs(c.g - g) <= tol && std::abs(c.b - b) <= tol;
+}
+
+TEST(ReferenceLabsProbe, PatratRedSquareFollowsTheArrowKeys) {
+  const RunResult r = run_glgrade(program("lab02/patrat.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 300x200, isotropic: x in [-240, 240], y in [-160, 160]. Pixel (150, 62) is logical (0, 60):
+  // left of the square at x in [20, 100]; inside it after three LEFT presses (x in [-10, 70]).
+  EXPECT_TRUE(near(pixel(r, "initial", 150, 62), 255, 255, 255)) << pixel(r, "initial", 150, 62);
+  EXPECT_TRUE(near(pixel(r, "initial", 190, 62), 255, 0, 0)) << pixel(r, "initial", 190, 62);
+  EXPECT_TRUE(near(pixel(r, "moved_left", 150, 62), 255, 0, 0)) << pixel(r, "moved_left", 150, 62);
+  // Six RIGHT presses later the square spans [50, 130]: pixel 150 is white again, 200 red.
+  EXPECT_TRUE(near(pixel(r, "moved_right", 150, 62), 255, 255, 255));
+  EXPECT_TRUE(near(pixel(r, "moved_right", 200, 62), 255, 0, 0));
+}
+
+TEST(ReferenceLabsProbe, OriginMovedToLowerLeftStaysThereAfterResize) {
+  const RunResult r = run_glgrade(program("lab02/app4_patrat.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // Logical (10, 10) is near the lower-left corner in both sizes; the centre is background.
+  EXPECT_TRUE(near(pixel(r, "initial", 6, 193), 255, 0, 0)) << pixel(r, "initial", 6, 193);
+  EXPECT_TRUE(near(pixel(r, "wide", 8, 242), 255, 0, 0)) << pixel(r, "wide", 8, 242);
+  EXPECT_TRUE(near(pixel(r, "initial", 290, 10), 255, 255, 255)) << pixel(r, "initial", 290, 10);
+}
+
+TEST(ReferenceLabsProbe, DepthTestDecidesWhichTriangleIsInFront) {
+  const RunResult r = run_glgrade(program("lab07/app1_test_adancime.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // Logical (-60, 0) -> pixel (94, 150): red is nearer there; (60, 0) -> (206, 150): green is.
+  // Without the depth test the triangle drawn last wins at both points.
+  EXPECT_TRUE(near(pixel(r, "no_depth_red_first", 94, 150), 0, 255, 0));
+  EXPECT_TRUE(near(pixel(r, "no_depth_red_first", 206, 150), 0, 255, 0));
+  EXPECT_TRUE(near(pixel(r, "no_depth_green_first", 94, 150), 255, 0, 0));
+  EXPECT_TRUE(near(pixel(r, "no_depth_green_first", 206, 150), 255, 0, 0));
+  for (const char* c : {"depth_green_first", "depth_red_first"}) {
+    EXPECT_TRUE(near(pixel(r, c, 94, 150), 255, 0, 0)) << c << " " << pixel(r, c, 94, 150);
+    EXPECT_TRUE(near(pixel(r, c, 206, 150), 0, 255, 0)) << c << " " << pixel(r, c, 206, 150);
+  }
+}
+
+TEST(ReferenceLabsProbe, CullFaceRemovesTheFrontThenTheBackRectangle) {
+  const RunResult r = run_glgrade(program("lab07/app2_fete_eliminate.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 400x250: left (CCW, red) rectangle centre at pixel (138, 125), right (CW, blue) at (262, 125).
+  EXPECT_TRUE(near(pixel(r, "no_culling", 138, 125), 255, 0, 0));
+  EXPECT_TRUE(near(pixel(r, "no_culling", 262, 125), 0, 0, 255));
+  EXPECT_TRUE(near(pixel(r, "cull_front", 138, 125), 0, 0, 0));
+  EXPECT_TRUE(near(pixel(r, "cull_front", 262, 125), 0, 0, 255));
+  EXPECT_TRUE(near(pixel(r, "cull_back", 138, 125), 255, 0, 0));
+  EXPECT_TRUE(near(pixel(r, "cull_back", 262, 125), 0, 0, 0));
+  EXPECT_TRUE(near(pixel(r, "both_visible_culling", 138, 125), 255, 0, 0));
+  EXPECT_TRUE(near(pixel(r, "both_visible_culling", 262, 125), 0, 0, 255));
+}
+
+TEST(ReferenceLabsProbe, AmestecBlendsRedAndGreenDifferentlyInEachOrder) {
+  const RunResult r = run_glgrade(program("lab11/amestec.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // alpha 0.75 over black: one colour alone is 0.75 (191); the second over the first keeps
+  // 0.25 * 0.75 = 0.1875 (48) of the first.
+  EXPECT_TRUE(near(pixel(r, "initial", 125, 375), 48, 191, 0)) << pixel(r, "initial", 125, 375);
+  EXPECT_TRUE(near(pixel(r, "initial", 375, 125), 191, 48, 0)) << pixel(r, "initial", 375, 125);
+  EXPECT_TRUE(near(pixel(r, "initial", 125, 125), 191, 0, 0)) << pixel(r, "initial", 125, 125);
+  EXPECT_TRUE(near(pixel(r, "initial", 375, 375), 0, 191, 0)) << pixel(r, "initial", 375, 375);
+}
+
+TEST(ReferenceLabsProbe, WindowWithoutAuxAlphaBlendsAsIfDestinationAlphaWereOne) {
+  const RunResult r = run_glgrade(program("lab11/app1_amestec.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // AUX_RGBA is 0: without AUX_ALPHA the window has no alpha bits, so GL_DST_ALPHA reads 1.
+  // pair 7 (GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA) then writes the source colour unscaled;
+  // pair 8 (GL_SRC_ALPHA_SATURATE, GL_ONE) has f = min(As, 1 - Ad) = 0 and leaves black.
+  EXPECT_TRUE(near(pixel(r, "pair_7", 125, 125), 255, 0, 0)) << pixel(r, "pair_7", 125, 125);
+  EXPECT_TRUE(near(pixel(r, "pair_7", 125, 375), 0, 255, 0)) << pixel(r, "pair_7", 125, 375);
+  EXPECT_TRUE(near(pixel(r, "pair_8", 125, 125), 0, 0, 0)) << pixel(r, "pair_8", 125, 125);
+  // Both sides: pair 1 (GL_ONE, GL_ZERO) draws the last colour unblended whatever the alpha bits.
+  EXPECT_TRUE(near(pixel(r, "pair_1", 375, 125), 255, 0, 0)) << pixel(r, "pair_1", 375, 125);
+}
+
+TEST(ReferenceLabsProbe, BmpTextureIsLoadedUprightAndInRgbOrder) {
+  const RunResult r = run_glgrade(program("lab10/incarcare_textura.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 400x200, x in [-5, 5], y in [-2.5, 2.5]; covor.bmp on x in [-2.1, -0.1], y in [-1, 1]:
+  // its red square is at the bottom-left, its green bar near the top.
+  EXPECT_TRUE(near(pixel(r, "initial", 131, 125), 220, 30, 30, 12)) << pixel(r, "initial", 131, 125);
+  EXPECT_TRUE(near(pixel(r, "initial", 132, 75), 30, 200, 60, 12)) << pixel(r, "initial", 132, 75);
+  // marmura.bmp on x in [0.1, 2.1]: magenta block at its top-right corner only.
+  EXPECT_TRUE(near(pixel(r, "initial", 279, 65), 230, 0, 230, 12)) << pixel(r, "initial", 279, 65);
+  EXPECT_FALSE(near(pixel(r, "initial", 279, 135), 230, 0, 230, 40)) << pixel(r, "initial", 279, 135);
+}
+
+TEST(ReferenceLabsProbe, StencilKeepsTheBlueSphereInsideTheDiamond) {
+  const RunResult r = run_glgrade(program("redbook/stencil.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  const Rgb c = pixel(r, "initial", 200, 200);
+  EXPECT_GT(c.b, c.r + 40) << c;
+  EXPECT_GT(c.b, c.g + 40) << c;
+  // Near the window corner, outside the diamond and outside the tori: background.
+  EXPECT_TRUE(near(pixel(r, "initial", 5, 5), 0, 0, 0)) << pixel(r, "initial", 5, 5);
+}
+
+TEST(ReferenceLabsProbe, IdleAnimationStopsWhenTheIdleFunctionIsCleared) {
+  const RunResult r = run_glgrade(program("redbook/double.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  EXPECT_NE(capture_sha(r, "initial"), capture_sha(r, "spin_20"));
+  EXPECT_EQ(capture_sha(r, "spin_20"), capture_sha(r, "stopped"));
+  EXPECT_NE(capture_sha(r, "stopped"), capture_sha(r, "spin_30"));
+}
+
+TEST(ReferenceLabsProbe, SleepLoopInDisplayAnimatesInVirtualTime) {
+  const RunResult r = run_glgrade(program("lab07/app3_cub_sleep.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  const std::string a = capture_sha(r, "t700"), b = capture_sha(r, "t1400"), c = capture_sha(r, "t3500");
+  EXPECT_NE(a, b);
+  EXPECT_NE(b, c);
+  EXPECT_NE(a, c);
+}
+
+TEST(ReferenceLabsProbe, ClickSwapsTheTransparentCubeAndTheSphereAndBack) {
+  const RunResult r = run_glgrade(program("lab11/app2_transparenta.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  EXPECT_NE(capture_sha(r, "front"), capture_sha(r, "from_behind"));
+  EXPECT_EQ(capture_sha(r, "front"), capture_sha(r, "front_again"));
+}
+
+}  // namespace
