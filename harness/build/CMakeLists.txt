@@ -6,6 +6,11 @@
 set(GLGRADE_STUDENT_FLAGS -fPIC -O0 -w -fpermissive -pipe -fmax-errors=20 -fno-diagnostics-color
     -fdiagnostics-plain-output -Dmain=glgrade_user_main)
 list(JOIN GLGRADE_STUDENT_FLAGS " " GLGRADE_STUDENT_FLAGS_STR)
+# The real compiler binaries: /usr/bin/cc goes through /etc/alternatives, which the box lacks.
+find_program(GLGRADE_GCC NAMES gcc-12 gcc REQUIRED)
+find_program(GLGRADE_GXX NAMES g++-12 g++ REQUIRED)
+file(REAL_PATH ${GLGRADE_GCC} GLGRADE_CC)
+file(REAL_PATH ${GLGRADE_GXX} GLGRADE_CXX)
 configure_file(build_flags.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_flags.h @ONLY)
 
 add_library(glgrade_build STATIC compile.cpp includes.cpp)
@@ -23,9 +28,9 @@ add_custom_command(
          ${pch_dir}/glgrade_prefix.h
   COMMAND ${CMAKE_COMMAND} -E make_directory ${pch_dir}/glgrade_prefix.h.gch
   COMMAND ${CMAKE_COMMAND} -E copy ${prefix} ${pch_dir}/glgrade_prefix.h
-  COMMAND ${CMAKE_C_COMPILER} ${GLGRADE_STUDENT_FLAGS} -I${GLGRADE_INCLUDE_DIR} -xc-header
+  COMMAND ${GLGRADE_CC} ${GLGRADE_STUDENT_FLAGS} -I${GLGRADE_INCLUDE_DIR} -xc-header
           ${prefix} -o ${pch_dir}/glgrade_prefix.h.gch/c
-  COMMAND ${CMAKE_CXX_COMPILER} ${GLGRADE_STUDENT_FLAGS} -I${GLGRADE_INCLUDE_DIR} -xc++-header
+  COMMAND ${GLGRADE_CXX} ${GLGRADE_STUDENT_FLAGS} -I${GLGRADE_INCLUDE_DIR} -xc++-header
           ${prefix} -o ${pch_dir}/glgrade_prefix.h.gch/c++
   DEPENDS ${student_headers}
   COMMENT "Precompiling the student prefix header")

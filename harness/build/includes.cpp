@@ -103,6 +103,16 @@ IncludeResolver make_resolver(const std::string& submission_dir,
       if (::stat((r + "/" + rel).c_str(), &st) == 0 && S_ISREG(st.st_mode)) return true;
     return false;
   };
+  // System folders are too large to list; their GL/ folders are what lab programs spell in
+  // other cases (<gl/glu.h>).
+  for (size_t i = 1; i < roots.size(); ++i) {
+    std::error_code ec;
+    for (const auto& top : fs::directory_iterator(roots[i], ec)) {
+      if (!top.is_directory(ec) || top.path().filename() != "GL") continue;
+      for (const auto& f : fs::directory_iterator(top.path(), ec))
+        if (f.is_regular_file(ec)) candidates.push_back("GL/" + f.path().filename().string());
+    }
+  }
   return IncludeResolver(std::move(candidates), exists);
 }
 

@@ -190,7 +190,17 @@ Script parse(const json& j) {
   if (!j["steps"].is_array()) fail("script", "\"steps\" must be an array");
   if (j["steps"].size() > 100000) fail("script", "more than 100000 steps");
   int i = 0;
-  for (const json& step : j["steps"]) s.steps.push_back(parse_step(step, "step " + std::to_string(++i)));
+  std::vector<std::string> names;
+  for (const json& step : j["steps"]) {
+    std::string where = "step " + std::to_string(++i);
+    s.steps.push_back(parse_step(step, where));
+    // Each capture becomes NAME.png: two of one name would overwrite each other.
+    if (const auto* c = std::get_if<Capture>(&s.steps.back())) {
+      for (const std::string& n : names)
+        if (n == c->name) fail(where + " (capture)", "the name \"" + n + "\" is used twice");
+      names.push_back(c->name);
+    }
+  }
   return s;
 }
 

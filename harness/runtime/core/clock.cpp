@@ -30,7 +30,9 @@ void advance_to(double t) {
   double from = g_now_ms;
   take_due_captures(from, t);
   g_now_ms = t;
-  if (callback_depth() > 0) pump_in_callback();
+  // Inside the program's code (a callback, or main after the window opened) the script may
+  // go on: captures and waits need no event loop.
+  if (callback_depth() > 0 && window_open()) pump_in_callback();
 }
 
 }  // namespace glgrade::rt

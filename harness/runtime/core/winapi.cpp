@@ -49,7 +49,7 @@ DWORD GetLastError(void) { return 0; }
 
 // A program waiting for a key before it closes: the script gets its chance to run first.
 int _getch(void) {
-  rt::pump_in_callback();
+  if (rt::window_open()) rt::pump_in_callback();
   return AUX_ESCAPE;
 }
 int _getche(void) { return _getch(); }

@@ -1,0 +1,87 @@
+#include "harness.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include <OpenImageIO/imageio.h>
+
+#include "run/run.h"
+
+namespace glgrade::testing {
+namespace fs = std::filesystem;
+
+std::array<int, 3> Png::at(int x, int y) const {
+  const unsigned char* p = rgba.data() + (static_cast<size_t>(y) * width + x) * 4;
+  return {p[0], p[1], p[2]};
+}
+
+static bool near(std::array<int, 3> a, std::array<int, 3> b, int tol) {
+  return std::abs(a[0] - b[0]) <= tol && std::abs(a[1] - b[1]) <= tol &&
+         std::abs(a[2] - b[2]) <= tol;
+}
+
+std::array<int, 4> Png::bbox(std::array<int, 3> c, int tol) const {
+  std::array<int, 4> b = {-1, -1, -1, -1};
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
+      if (near(at(x, y), c, tol)) {
+        if (b[0] < 0 || x < b[0]) b[0] = x;
+        if (b[1] < 0) b[1] = y;
+        if (x > b[2]) b[2] = x;
+        b[3] = y;
+      }
+  return b;
+}
+
+long Png::count(std::array<int, 3> c, int tol) const {
+  long n = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) n += near(at(x, y), c, tol);
+  return n;
+}
+
+RunOut run(const Program& p) {
+  char tmpl[] = "/tmp/glgrade-test-XXXXXX";
+  std::string dir = ::mkdtemp(tmpl);
+  run::Options o;
+  for (const auto& [name, content] : p.files) {
+    std::ofstream(dir + "/" + name, std::ios::binary) << content;
+    o.files.push_back(dir + "/" + name);
+  }
+  if (!p.script.is_null()) {
+    o.script = script::parse(p.script);
+    o.script_given = true;
+  }
+  o.out_dir = dir + "/out";
+  o.policy.isolation = p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;
+  RunOut r;
+  r.out_dir = o.out_dir;
+  r.run = run::run(o);
+  for (const auto& c : r.run["captures"]) {
+    std::string path = o.out_dir + "/" + c["file"].get<std::string>();
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) continue;
+    Png img;
+    img.width = in->spec().width;
+    img.height = in->spec().height;
+    img.rgba.resize(static_cast<size_t>(img.width) * img.height * 4);
+    in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, img.rgba.data());
+    r.frames[c["name"].get<std::string>()] = std::move(img);
+  }
+  return r;
+}
+
+std::string aux_program(const std::string& globals, const std::string& display,
+                        const std::string& main_setup, const char* mode) {
+  return std::string("#include \"glos.h\"\n#include <GL/gl.h>\n#include <GL/glu.h>\n"
+                     "#include <GL/glaux.h>\n") +
+         globals + "\nvoid CALLBACK display(void) {\n" + display + "\n}\n" +
+         "void main(void) {\n  auxInitDisplayMode(" + mode +
+         ");\n  auxInitPosition(0, 0, 200, 200);\n  auxInitWindow(\"test\");\n" + main_setup +
+         "\n  auxMainLoop(display);\n}\n";
+}
+
+}  // namespace glgrade::testing

@@ -1,0 +1,41 @@
+// Runs small synthetic lab programs through the real run stage (build + runner) and reads back
+// the frames they showed, for pixel probes.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace glgrade::testing {
+
+struct Png {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgba;
+  // Pixel at (x, y), y down, as {r, g, b}.
+  std::array<int, 3> at(int x, int y) const;
+  // Bounding box {x0, y0, x1, y1} of pixels of this colour (within tol), or all -1.
+  std::array<int, 4> bbox(std::array<int, 3> colour, int tol = 8) const;
+  long count(std::array<int, 3> colour, int tol = 8) const;
+};
+
+struct RunOut {
+  nlohmann::json run;               // run.json
+  std::map<std::string, Png> frames;
+  std::string out_dir;
+};
+
+struct Program {
+  std::map<std::string, std::string> files;  // name -> content
+  nlohmann::json script;                      // null: no script
+  bool sandboxed = false;
+};
+
+RunOut run(const Program& p);
+
+// The patrat.c skeleton of lab 2 with a body to fill in.
+std::string aux_program(const std::string& globals, const std::string& display,
+                        const std::string& main_setup, const char* mode = "AUX_SINGLE | AUX_RGB");
+
+}  // namespace glgrade::testing

@@ -1,0 +1,69 @@
+// The host reads the results channel without trusting it.
+#include <gtest/gtest.h>
+
+#include "protocol/channel.h"
+#include "run/results.h"
+
+namespace glgrade::run {
+namespace {
+
+using nlohmann::json;
+
+std::string message(const json& h, const std::string& payload = "") {
+  json hh = h;
+  if (!payload.empty()) hh["payload_bytes"] = payload.size();
+  std::string s = hh.dump();
+  uint32_t n = static_cast<uint32_t>(s.size());
+  std::string out = {static_cast<char>(n), static_cast<char>(n >> 8), static_cast<char>(n >> 16),
+                     static_cast<char>(n >> 24)};
+  return out + s + payload;
+}
+
+std::string frame(const char* name, int w, int h) {
+  return message({{"type", "frame"}, {"name", name}, {"width", w}, {"height", h}},
+                 std::string(static_cast<size_t>(w) * h * 4, '\x7f'));
+}
+
+TEST(ResultsTest, FramesAndMessagesAreRead) {
+  Results r = parse_results(message({{"type", "window"}, {"title", "t"}}) + frame("a", 2, 3) +
+                            message({{"type", "log"}, {"message", "m"}}) +
+                            message({{"type", "script_done"}}));
+  EXPECT_TRUE(r.error.empty()) << r.error;
+  ASSERT_EQ(r.frames.size(), 1u);
+  EXPECT_EQ(r.frames[0].rgba.size(), 24u);
+  EXPECT_EQ(r.logs, std::vector<std::string>{"m"});
+  EXPECT_TRUE(r.script_done.has_value());
+}
+
+TEST(ResultsTest, ATruncatedStreamKeepsTheFramesBeforeIt) {
+  std::string s = frame("a", 2, 2) + frame("b", 2, 2);
+  Results r = parse_results(s.substr(0, s.size() - 5));
+  EXPECT_EQ(r.frames.size(), 1u);
+  EXPECT_NE(r.error.find("truncated"), std::string::npos);
+}
+
+TEST(ResultsTest, AFrameWhosePayloadDisagreesWithItsSizeIsRefused) {
+  Results r = parse_results(message({{"type", "frame"}, {"name", "x"}, {"width", 2}, {"height", 2}},
+                                    std::string(15, 'x')));
+  EXPECT_TRUE(r.frames.empty());
+  EXPECT_NE(r.error.find("bad size"), std::string::npos);
+}
+
+TEST(ResultsTest, OversizedDimensionsAndHeadersAreRefused) {
+  EXPECT_NE(parse_results(frame("big", 4097, 1)).error, "");
+  EXPECT_TRUE(parse_results(frame("edge", 4096, 1)).error.empty());
+  std::string huge = "\xff\xff\xff\x7f";
+  EXPECT_NE(parse_results(huge).error.find("too long"), std::string::npos);
+}
+
+TEST(ResultsTest, FieldsOfTheWrongTypeEndTheParseWithoutThrowing) {
+  Results r = parse_results(frame("ok", 1, 1) +
+                            message({{"type", "frame"}, {"name", 5}, {"width", "w"}}));
+  EXPECT_EQ(r.frames.size(), 1u);
+  EXPECT_NE(r.error, "");
+  EXPECT_NE(parse_results(message({{"type", "nonsense"}})).error.find("unknown"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace glgrade::run

@@ -1,0 +1,93 @@
+// The virtual clock: nothing sleeps, every frame keeps its virtual time.
+#include <gtest/gtest.h>
+
+#include "harness.h"
+
+namespace glgrade::testing {
+namespace {
+
+using nlohmann::json;
+
+// Lab 7, variant 2: the animation is a loop inside display() with Sleep(70); frame i shows
+// red = 10 * i from virtual time 70 * i.
+const char* kSleepLoop =
+    "static int i = 0;\n"
+    "void CALLBACK display(void) {\n"
+    "  for (;;) { glClearColor((i % 25) * 10 / 255.0f, 0, 0, 1); glClear(GL_COLOR_BUFFER_BIT);\n"
+    "    glFlush(); Sleep(70); i++; }\n"
+    "}\n"
+    "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0,0,40,40);\n"
+    "  auxInitWindow(\"anim\"); auxMainLoop(display); }\n";
+
+TEST(VirtualTimeTest, SleepLoopInsideDisplayFinishesAndEachFrameKeepsItsTime) {
+  Program p;
+  p.files["cub.c"] = std::string("#include \"glos.h\"\n#include <GL/glaux.h>\n") + kSleepLoop;
+  p.script = json::parse(R"({"steps": [{"capture": "t0", "at_ms": 0}, {"wait_ms": 700},
+      {"capture": "t700", "at_ms": 700}, {"capture": "t1045", "at_ms": 1045}]})");
+  RunOut r = run(p);
+  ASSERT_EQ(r.run["outcome"], "finished") << r.run.dump(1);
+  EXPECT_EQ(r.frames.at("t0").at(1, 1)[0], 0);
+  EXPECT_EQ(r.frames.at("t700").at(1, 1)[0], 100);   // frame 10 is shown from 700 ms
+  EXPECT_EQ(r.frames.at("t1045").at(1, 1)[0], 140);  // frame 14 from 980 ms to 1050 ms
+  EXPECT_EQ(r.run["captures"][2]["virtual_ms"], 1045.0);
+}
+
+TEST(VirtualTimeTest, ClocksStartAtZeroAndAdvanceOnlyWithTheProgramsSleeps) {
+  Program p;
+  p.files["clock.c"] =
+      "#include <windows.h>\n#include <stdio.h>\n#include <time.h>\n"
+      "int main(void) { DWORD a = GetTickCount(); Sleep(500); DWORD b = timeGetTime();\n"
+      "  long c = (long)(clock() * 1000 / CLOCKS_PER_SEC); time_t t = time(NULL);\n"
+      "  printf(\"%lu %lu %ld %ld\\n\", (unsigned long)a, (unsigned long)b, c, (long)t);\n"
+      "  return 0; }\n";
+  RunOut r = run(p);
+  EXPECT_EQ(r.run["stdout"], "0 500 500 0\n");
+  EXPECT_EQ(r.run["outcome"], "exited");
+}
+
+TEST(VirtualTimeTest, BusyWaitOnTheClockEnds) {
+  Program p;
+  p.files["busy.c"] =
+      "#include <windows.h>\n#include <stdio.h>\n"
+      "int main(void) { DWORD t = GetTickCount(); while (GetTickCount() - t < 100) {}\n"
+      "  printf(\"done\\n\"); return 0; }\n";
+  RunOut r = run(p);
+  EXPECT_EQ(r.run["stdout"], "done\n");
+}
+
+const char* kIdleCounter =
+    "static int calls = 0;\n"
+    "void CALLBACK idle(void) { calls++; printf(\"%d@%lu\\n\", calls, (unsigned long)GetTickCount()); }\n"
+    "void CALLBACK display(void) { glClear(GL_COLOR_BUFFER_BIT); glFlush(); }\n"
+    "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0,0,20,20);\n"
+    "  auxInitWindow(\"idle\"); auxIdleFunc(idle); auxMainLoop(display); }\n";
+
+TEST(VirtualTimeTest, EachIdleCallTakesOneTickOfVirtualTime) {
+  Program p;
+  p.files["idle.c"] = std::string("#include <GL/glaux.h>\n#include <stdio.h>\n") + kIdleCounter;
+  p.script = json::parse(R"({"steps": [{"idle": 3}, {"capture": "c"}]})");
+  RunOut r = run(p);
+  EXPECT_EQ(r.run["stdout"], "1@0\n2@10\n3@20\n");
+  EXPECT_NEAR(r.run["captures"][0]["virtual_ms"].get<double>(), 30, 0.5);
+}
+
+TEST(VirtualTimeTest, WaitingCallsTheIdleFunctionAsTimePasses) {
+  Program p;
+  p.files["idle.c"] = std::string("#include <GL/glaux.h>\n#include <stdio.h>\n") + kIdleCounter;
+  p.script = json::parse(R"({"idle_tick_ms": 25, "steps": [{"wait_ms": 100}]})");
+  RunOut r = run(p);
+  EXPECT_EQ(r.run["stdout"], "1@0\n2@25\n3@50\n4@75\n");
+}
+
+TEST(VirtualTimeTest, ProgramStuckInDisplayWithEventsPendingTimesOut) {
+  Program p;
+  p.files["cub.c"] = std::string("#include \"glos.h\"\n#include <GL/glaux.h>\n") + kSleepLoop;
+  p.script = json::parse(R"({"steps": [{"key": "LEFT"}, {"capture": "c"}]})");
+  RunOut r = run(p);
+  EXPECT_EQ(r.run["outcome"], "timed_out");
+  EXPECT_EQ(r.run["verdict"], "time_limit");
+  EXPECT_NE(r.run["verdict_detail"].get<std::string>().find("step 1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glgrade::testing
