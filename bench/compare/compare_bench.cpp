@@ -1,6 +1,8 @@
 // Benchmark of the comparison on 800x600 pairs, single thread, in process, beside
 // cv::quality::QualitySSIM and ImageMagick `compare -metric AE`. Prints medians and ratios
 // measured in the same run; see docs/compare.md for recorded figures.
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -65,36 +67,51 @@ int main(int argc, char** argv) {
   quiet.evidence = false;
   gc::Settings loud;
 
+  const cv::Mat near = gc::bench::render_scene({0, 0, false, false, 0.1});
+
   std::vector<Row> rows;
   auto add = [&](const std::string& n, double ms) { rows.push_back({n, ms}); };
-  const double all_typical = median_ms([&] { gc::compare_images(ref, typical, quiet); }, reps);
-  add("glgrade all metrics, typical pair (shift+recolour+missing)", all_typical);
-  add("glgrade all metrics + evidence images, typical pair",
-      median_ms([&] { gc::compare_images(ref, typical, loud); }, reps));
-  add("glgrade all metrics, identical pair", median_ms([&] { gc::compare_images(ref, ref, quiet); }, reps));
-  add("glgrade all metrics, dense pair (noise on every pixel)",
-      median_ms([&] { gc::compare_images(ref, dense, quiet); }, reps));
-
-  const gc::DeviationResult dev = gc::deviation_compare(ref, typical, quiet.threshold, 1, false, {});
-  add("  part: shift-tolerant mismatch (typical)",
-      median_ms([&] { gc::deviation_compare(ref, typical, quiet.threshold, 1, false, {}); }, reps));
-  const cv::Mat fr = gc::foreground_mask(ref, {25, 25, 40}, 24, {});
-  const cv::Mat fs = gc::foreground_mask(typical, {25, 25, 40}, 24, {});
-  add("  part: offset estimate (typical)", median_ms([&] { gc::estimate_offset(fr, fs, 32); }, reps));
-  const double ssim_typical = median_ms([&] { gc::ssim_rgb(ref, typical, dev.changed); }, reps);
-  add("  part: SSIM, changed tiles only (typical)", ssim_typical);
-  const double ssim_full = median_ms([&] { gc::ssim_rgb(ref, typical); }, reps);
-  add("  part: SSIM, whole frame", ssim_full);
-  add("  part: FLIP, changed tiles only (typical)",
-      median_ms([&] { gc::flip_ldr(ref, typical, 67, dev.changed); }, reps));
-  add("  part: FLIP, whole frame", median_ms([&] { gc::flip_ldr(ref, typical, 67); }, reps));
-
   cv::Mat ref_rgb, typ_rgb;
   cv::cvtColor(ref, ref_rgb, cv::COLOR_RGBA2RGB);
   cv::cvtColor(typical, typ_rgb, cv::COLOR_RGBA2RGB);
-  const double qssim = median_ms(
-      [&] { cv::quality::QualitySSIM::compute(ref_rgb, typ_rgb, cv::noArray()); }, std::max(5, reps / 3));
-  add("cv::quality::QualitySSIM::compute (typical)", qssim);
+  // Twice: with glibc's default malloc, whose trimming makes big temporaries page-fault on
+  // every call (expensive on this VM), and with the heap kept (what a long-lived grader sets).
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::string tag = pass == 0 ? " [default malloc]" : " [heap kept]";
+    if (pass == 1) {
+      mallopt(M_MMAP_THRESHOLD, 64 << 20);
+      mallopt(M_TRIM_THRESHOLD, 256 << 20);
+    }
+    add("glgrade all metrics, typical pair" + tag,
+        median_ms([&] { gc::compare_images(ref, typical, quiet); }, reps));
+    add("glgrade all metrics, near-match pair (AA only)" + tag,
+        median_ms([&] { gc::compare_images(ref, near, quiet); }, reps));
+    add("glgrade all metrics, identical pair" + tag,
+        median_ms([&] { gc::compare_images(ref, ref, quiet); }, reps));
+    add("glgrade all metrics, dense pair (noise everywhere)" + tag,
+        median_ms([&] { gc::compare_images(ref, dense, quiet); }, reps));
+    add("glgrade all metrics + evidence, typical pair" + tag,
+        median_ms([&] { gc::compare_images(ref, typical, loud); }, reps));
+    add("glgrade SSIM alone, whole frame" + tag,
+        median_ms([&] { gc::ssim_rgb(ref, typical); }, reps));
+    add("cv::quality::QualitySSIM::compute, typical pair" + tag,
+        median_ms([&] { cv::quality::QualitySSIM::compute(ref_rgb, typ_rgb, cv::noArray()); },
+                  std::max(5, reps / 3)));
+  }
+  // Parts of the typical pair, heap kept.
+  const gc::DeviationResult dev =
+      gc::deviation_compare(ref, typical, quiet.threshold, 1, false, {});
+  add("  part: shift-tolerant mismatch",
+      median_ms([&] { gc::deviation_compare(ref, typical, quiet.threshold, 1, false, {}); }, reps));
+  const cv::Mat fr = gc::foreground_mask(ref, {25, 25, 40}, 24, {});
+  const cv::Mat fs = gc::foreground_mask(typical, {25, 25, 40}, 24, {});
+  add("  part: offset estimate", median_ms([&] { gc::estimate_offset(fr, fs, 32); }, reps));
+  const double ssim_typical = median_ms([&] { gc::ssim_rgb(ref, typical, dev.changed); }, reps);
+  add("  part: SSIM, changed tiles only", ssim_typical);
+  add("  part: FLIP, changed tiles only",
+      median_ms([&] { gc::flip_ldr(ref, typical, 67, dev.changed, false); }, reps));
+  add("  part: FLIP, whole frame",
+      median_ms([&] { gc::flip_ldr(ref, typical, 67, {}, false); }, reps));
 
   const auto dir = std::filesystem::temp_directory_path() / "glgrade-compare-bench";
   std::filesystem::create_directories(dir);
@@ -117,10 +134,22 @@ int main(int argc, char** argv) {
 
   std::printf("800x600 RGBA8, single thread, medians of %d in-process / %d process runs\n", reps,
               proc_reps);
-  std::printf("%-68s %10s %12s\n", "case", "median ms", "x all-typ.");
-  for (const Row& r : rows) std::printf("%-68s %10.2f %12.2f\n", r.name.c_str(), r.ms, r.ms / all_typical);
-  std::printf("\nQualitySSIM / glgrade SSIM: %.1fx (changed tiles), %.1fx (whole frame)\n",
-              qssim / ssim_typical, qssim / ssim_full);
-  std::printf("all metrics, typical pair: %.2f ms against a 15 ms goal\n", all_typical);
+  std::printf("%-68s %10s %12s\n", "case", "median ms", "x row 1");
+  const double all_typical = rows[0].ms;
+  for (const Row& r : rows)
+    std::printf("%-68s %10.2f %12.2f\n", r.name.c_str(), r.ms, r.ms / all_typical);
+  auto find = [&](const std::string& n) {
+    for (const Row& r : rows)
+      if (r.name == n) return r.ms;
+    return 0.0;
+  };
+  for (const char* tag : {" [default malloc]", " [heap kept]"}) {
+    const double q = find(std::string("cv::quality::QualitySSIM::compute, typical pair") + tag);
+    std::printf("QualitySSIM / glgrade SSIM%s: %.1fx whole frame, %.1fx changed tiles\n", tag,
+                q / find(std::string("glgrade SSIM alone, whole frame") + tag), q / ssim_typical);
+  }
+  std::printf("goal: all metrics <= 15 ms; typical pair %.2f ms, near-match %.2f ms [heap kept]\n",
+              find("glgrade all metrics, typical pair [heap kept]"),
+              find("glgrade all metrics, near-match pair (AA only) [heap kept]"));
   return 0;
 }

@@ -33,7 +33,8 @@ cv::Mat render_scene(const SceneParams& p) {
     for (int x = 0; x < w; ++x) {
       Rgb acc{0, 0, 0};
       for (int s = 0; s < 4; ++s) {  // 2x2 supersampling for anti-aliased edges
-        const double sx = x + 0.25 + 0.5 * (s % 2) - p.dx, sy = y + 0.25 + 0.5 * (s / 2) - p.dy;
+        const double sx = x + 0.25 + p.jitter + 0.5 * (s % 2) - p.dx;
+        const double sy = y + 0.25 + p.jitter + 0.5 * (s / 2) - p.dy;
         Rgb c = bg;
         if (sphere(sx, sy, 300, 300, 140, big, c)) {
         } else if (!p.drop_small_sphere && sphere(sx, sy, 560, 200, 60, small, c)) {
@@ -43,7 +44,8 @@ cv::Mat render_scene(const SceneParams& p) {
         }
         acc = {acc.r + c.r / 4, acc.g + c.g / 4, acc.b + c.b / 4};
       }
-      img.at<cv::Vec4b>(y, x) = {cv::saturate_cast<uint8_t>(acc.r), cv::saturate_cast<uint8_t>(acc.g),
+      img.at<cv::Vec4b>(y, x) = {cv::saturate_cast<uint8_t>(acc.r),
+                                 cv::saturate_cast<uint8_t>(acc.g),
                                  cv::saturate_cast<uint8_t>(acc.b), 255};
     }
   }

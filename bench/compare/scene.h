@@ -7,9 +7,10 @@
 namespace glgrade::compare::bench {
 
 struct SceneParams {
-  int dx = 0, dy = 0;            // whole-drawing shift, px
-  bool teapot_colour = false;    // recolour one object
+  int dx = 0, dy = 0;          // whole-drawing shift, px
+  bool teapot_colour = false;  // recolour one object
   bool drop_small_sphere = false;
+  double jitter = 0;  // sub-pixel sample offset: anti-aliasing differences only
 };
 
 cv::Mat render_scene(const SceneParams& p);

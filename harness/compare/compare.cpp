@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "harness/compare/colour.h"
 #include "harness/compare/deviation.h"
@@ -16,24 +16,36 @@ namespace glgrade::compare {
 
 const char* to_string(Status s) {
   switch (s) {
-    case Status::kIdentical: return "identical";
-    case Status::kSizeMismatch: return "size_mismatch";
-    case Status::kMatch: return "match";
-    case Status::kMismatch: return "mismatch";
+    case Status::kIdentical:
+      return "identical";
+    case Status::kSizeMismatch:
+      return "size_mismatch";
+    case Status::kMatch:
+      return "match";
+    case Status::kMismatch:
+      return "mismatch";
   }
   return "?";
 }
 
 const char* to_string(FindingKind k) {
   switch (k) {
-    case FindingKind::kShifted: return "shifted";
-    case FindingKind::kMirrored: return "mirrored";
-    case FindingKind::kScaled: return "scaled";
-    case FindingKind::kMissingObject: return "missing_object";
-    case FindingKind::kExtraObject: return "extra_object";
-    case FindingKind::kWrongColour: return "wrong_colour";
-    case FindingKind::kShading: return "shading";
-    case FindingKind::kDifferent: return "different";
+    case FindingKind::kShifted:
+      return "shifted";
+    case FindingKind::kMirrored:
+      return "mirrored";
+    case FindingKind::kScaled:
+      return "scaled";
+    case FindingKind::kMissingObject:
+      return "missing_object";
+    case FindingKind::kExtraObject:
+      return "extra_object";
+    case FindingKind::kWrongColour:
+      return "wrong_colour";
+    case FindingKind::kShading:
+      return "shading";
+    case FindingKind::kDifferent:
+      return "different";
   }
   return "?";
 }
@@ -41,10 +53,10 @@ const char* to_string(FindingKind k) {
 namespace {
 
 // Heuristics of the findings; see docs/compare.md ("How findings are chosen").
-constexpr double kShapeIouGood = 0.9;   // bbox-normalised overlap that counts as "same shape"
-constexpr double kMirrorGain = 0.1;     // mirrored overlap must beat the direct one by this
+constexpr double kShapeIouGood = 0.9;  // bbox-normalised overlap that counts as "same shape"
+constexpr double kMirrorGain = 0.1;    // mirrored overlap must beat the direct one by this
 constexpr double kScaleDeviation = 0.05;
-constexpr double kClassShare = 0.2;     // share of mismatched pixels a finding must explain
+constexpr double kClassShare = 0.2;  // share of mismatched pixels a finding must explain
 
 // Care mask: 255 = compared. Empty when nothing is ignored.
 cv::Mat build_care(const cv::Size size, const Settings& s, const cv::Mat& mask) {
@@ -81,8 +93,8 @@ struct Pair {
   double iou = 1;
 };
 
-Pair measure_pair(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& care,
-                  const Settings& s, const std::array<int, 3>& bg, const cv::Mat* fg_ref) {
+Pair measure_pair(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& care, const Settings& s,
+                  const std::array<int, 3>& bg, const cv::Mat* fg_ref) {
   Pair p;
   p.dev = deviation_compare(ref, sub, s.threshold, s.search_radius, s.compare_alpha, care);
   p.fg_ref = fg_ref ? *fg_ref : foreground_mask(ref, bg, s.foreground_threshold, care);
@@ -94,9 +106,12 @@ Pair measure_pair(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& care,
                     *b = p.fg_sub.ptr<uint8_t>(y);
       for (int x = 0; x < ref.cols; ++x) {
         if (!e[x]) continue;
-        if (a[x] && !b[x]) ++p.missing;
-        else if (!a[x] && b[x]) ++p.extra;
-        else ++p.colour;
+        if (a[x] && !b[x])
+          ++p.missing;
+        else if (!a[x] && b[x])
+          ++p.extra;
+        else
+          ++p.colour;
       }
     }
   }
@@ -166,8 +181,8 @@ void add_findings(const Pair& p, const Settings& s, Result& r) {
         break;
       }
     }
-    const bool resized = std::abs(sh.scale_x - 1) > kScaleDeviation ||
-                         std::abs(sh.scale_y - 1) > kScaleDeviation;
+    const bool resized =
+        std::abs(sh.scale_x - 1) > kScaleDeviation || std::abs(sh.scale_y - 1) > kScaleDeviation;
     if (!shape_explained && resized && sh.iou_normalized >= kShapeIouGood) {
       Finding f{FindingKind::kScaled};
       f.scale_x = sh.scale_x;
@@ -186,7 +201,7 @@ void add_findings(const Pair& p, const Settings& s, Result& r) {
   }
   if (significant(p.colour)) {
     Finding f{r.delta_e_mismatch_mean >= s.wrong_colour_delta_e ? FindingKind::kWrongColour
-                                                                 : FindingKind::kShading};
+                                                                : FindingKind::kShading};
     f.pixels = p.colour;
     f.delta_e = r.delta_e_mismatch_mean;
     r.findings.push_back(f);
@@ -237,8 +252,8 @@ Comparison compare_images(const cv::Mat& ref_in, const cv::Mat& sub_in, const Se
     if (!care.empty()) ref.copyTo(aligned_sub, care == 0);
     aligned = measure_pair(ref, aligned_sub, care, s, r.background, &raw.fg_ref);
   }
-  r.offset_forgiven = shifted && std::abs(off.dx) <= s.offset_tolerance &&
-                      std::abs(off.dy) <= s.offset_tolerance;
+  r.offset_forgiven =
+      shifted && std::abs(off.dx) <= s.offset_tolerance && std::abs(off.dy) <= s.offset_tolerance;
   // The primary pair is what the figures, gates and evidence describe.
   const Pair& primary = r.offset_forgiven ? aligned : raw;
   const cv::Mat& psub = r.offset_forgiven ? aligned_sub : sub;

@@ -24,7 +24,8 @@ struct Closeness {
 };
 
 // True when some pixel of `img` within the window around (x, y) is close to `px`.
-bool found_near(const cv::Mat& img, int x, int y, int r, const uint8_t* px, const Closeness& close) {
+bool found_near(const cv::Mat& img, int x, int y, int r, const uint8_t* px,
+                const Closeness& close) {
   const int y0 = std::max(0, y - r), y1 = std::min(img.rows - 1, y + r);
   const int x0 = std::max(0, x - r), x1 = std::min(img.cols - 1, x + r);
   for (int yy = y0; yy <= y1; ++yy) {

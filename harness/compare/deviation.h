@@ -11,9 +11,9 @@
 namespace glgrade::compare {
 
 struct DeviationResult {
-  cv::Mat error;          // CV_8U, 255 where the pixel fails either direction
-  cv::Mat changed;        // CV_8U, 255 where the two pixels are not bit-identical
-  int64_t errors = 0;     // non-zero pixels of `error`
+  cv::Mat error;       // CV_8U, 255 where the pixel fails either direction
+  cv::Mat changed;     // CV_8U, 255 where the two pixels are not bit-identical
+  int64_t errors = 0;  // non-zero pixels of `error`
   int64_t changed_count = 0;
 };
 

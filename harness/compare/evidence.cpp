@@ -2,7 +2,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-
 namespace glgrade::compare {
 
 cv::Mat render_diff(const cv::Mat& ref, const cv::Mat& error, const cv::Mat& fg_ref,

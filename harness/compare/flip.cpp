@@ -21,9 +21,8 @@ constexpr float kFeatureWidth = 0.082f;               // degrees (Sec. 4.2)
 struct Csf {
   float a1, b1, a2, b2;
 };
-constexpr std::array<Csf, 3> kCsf{{{1.0f, 0.0047f, 0.0f, 1e-5f},
-                                   {1.0f, 0.0053f, 0.0f, 1e-5f},
-                                   {34.1f, 0.04f, 13.5f, 0.025f}}};
+constexpr std::array<Csf, 3> kCsf{
+    {{1.0f, 0.0047f, 0.0f, 1e-5f}, {1.0f, 0.0053f, 0.0f, 1e-5f}, {34.1f, 0.04f, 13.5f, 0.025f}}};
 
 inline float srgb_to_linear(float c) {
   return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
@@ -38,7 +37,7 @@ inline void linear_to_xyz(float r, float g, float b, float& x, float& y, float& 
 // Cube root for t in [0, 2]: exponent-thirding guess plus two Newton steps, ~1e-5 relative,
 // far below what the 8-bit inputs resolve.
 inline float fast_cbrt(float t) {
-  if (t <= 0.0f) return 0.0f;
+  t = std::max(t, 1e-30f);  // keeps every vector lane finite; lab_f discards small-t lanes
   uint32_t i;
   std::memcpy(&i, &t, 4);
   i = i / 3 + 709921077u;
@@ -50,7 +49,8 @@ inline float fast_cbrt(float t) {
 
 inline float lab_f(float t) {
   constexpr float d = 6.0f / 29.0f;
-  return t > d * d * d ? fast_cbrt(t) : t / (3 * d * d) + 4.0f / 29.0f;
+  const float cube = fast_cbrt(t), linear = t / (3 * d * d) + 4.0f / 29.0f;
+  return t > d * d * d ? cube : linear;
 }
 
 // Linear RGB -> Hunt-adjusted CIELab (L, 0.01 L a, 0.01 L b).
@@ -61,6 +61,43 @@ inline void linear_to_hunt(float r, float g, float b, float& L, float& A, float&
   L = 116.0f * fy - 16.0f;
   A = 0.01f * L * 500.0f * (fx - fy);
   B = 0.01f * L * 200.0f * (fy - fz);
+}
+
+// x^p for x >= 0 as exp2(p log2 x), branch-free so the per-pixel loops vectorise (libm's powf
+// does not). log2 by the atanh series on a mantissa in [sqrt(1/2), sqrt(2)), exp2 by a
+// degree-6 Taylor polynomial around 1/2: both ~1e-7 relative.
+inline float fast_log2(float x) {
+  uint32_t i;
+  std::memcpy(&i, &x, 4);
+  int e = int(i >> 23) - 127;
+  i = (i & 0x007FFFFFu) | 0x3F800000u;  // mantissa in [1, 2)
+  float m;
+  std::memcpy(&m, &i, 4);
+  const bool high = m > 1.41421356f;
+  m = high ? m * 0.5f : m;
+  e = high ? e + 1 : e;
+  const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
+  const float series = t * (2.0f + t2 * (2.0f / 3 + t2 * (2.0f / 5 + t2 * (2.0f / 7))));
+  return float(e) + series * 1.44269504f;
+}
+
+inline float fast_exp2(float y) {
+  y = std::max(y, -126.0f);
+  const float t = float(int(y));
+  const float n = y < t ? t - 1.0f : t;  // floor without SSE4.1's roundps
+  const float g = (y - n - 0.5f) * 0.69314718f;
+  const float p =
+      1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6 +
+                                          g * (1.0f / 24 + g * (1.0f / 120 + g * (1.0f / 720))))));
+  const uint32_t bits = uint32_t(int(n) + 127) << 23;
+  float scale;
+  std::memcpy(&scale, &bits, 4);
+  return scale * p * 1.41421356f;
+}
+
+inline float fast_pow(float x, float p) {
+  const float r = fast_exp2(p * fast_log2(std::max(x, 1e-30f)));
+  return x > 0.0f ? r : 0.0f;
 }
 
 inline float hyab(float l1, float a1, float b1, float l2, float a2, float b2) {
@@ -81,7 +118,8 @@ struct Kernels {
 
 cv::Mat gaussian_1d(int radius, float variance_px) {
   cv::Mat g(2 * radius + 1, 1, CV_32F);
-  for (int i = -radius; i <= radius; ++i) g.at<float>(i + radius) = std::exp(-0.5f * i * i / variance_px);
+  for (int i = -radius; i <= radius; ++i)
+    g.at<float>(i + radius) = std::exp(-0.5f * i * i / variance_px);
   return g;
 }
 
@@ -138,7 +176,8 @@ struct Planes {
 };
 
 Planes to_ycxcz(const cv::Mat& rgba, const std::array<float, 256>& lut) {
-  Planes p{cv::Mat(rgba.size(), CV_32F), cv::Mat(rgba.size(), CV_32F), cv::Mat(rgba.size(), CV_32F)};
+  Planes p{cv::Mat(rgba.size(), CV_32F), cv::Mat(rgba.size(), CV_32F),
+           cv::Mat(rgba.size(), CV_32F)};
   for (int r = 0; r < rgba.rows; ++r) {
     const uint8_t* s = rgba.ptr<uint8_t>(r);
     float *py = p.y.ptr<float>(r), *px = p.cx.ptr<float>(r), *pz = p.cz.ptr<float>(r);
@@ -161,7 +200,8 @@ cv::Mat sep(const cv::Mat& src, const cv::Mat& kx, const cv::Mat& ky) {
 
 cv::Mat csf_filter(const cv::Mat& plane, const std::vector<Kernels::Term>& terms) {
   cv::Mat out = sep(plane, terms[0].g, terms[0].g) * terms[0].weight;
-  for (size_t t = 1; t < terms.size(); ++t) out += sep(plane, terms[t].g, terms[t].g) * terms[t].weight;
+  for (size_t t = 1; t < terms.size(); ++t)
+    out += sep(plane, terms[t].g, terms[t].g) * terms[t].weight;
   return out;
 }
 
@@ -220,32 +260,39 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
                   sz = csf_filter(ps.cz, k.colour[2]);
     const Features fr = features(pr.y, k), fs = features(ps.y, k);
     const int ox = inner.x - outer.x, oy = inner.y - outer.y;
+    std::vector<float> err_row(inner.width);
+    float* err = err_row.data();
+    // Locals, not captures, so the vectoriser sees loop invariants.
+    const float cmax = k.cmax, kn = knee, low_gain = kPt / knee,
+                high_gain = (1 - kPt) / (cmax - kn);
     for (int r = 0; r < inner.height; ++r) {
       const int o = oy + r;
-      const uint8_t* skip = near.empty() ? nullptr : near.ptr<uint8_t>(inner.y + r) + inner.x;
-      float* out = want_map ? res.map.ptr<float>(inner.y + r) + inner.x : nullptr;
       const float *p_ry = ry.ptr<float>(o) + ox, *p_rx = rx.ptr<float>(o) + ox,
                   *p_rz = rz.ptr<float>(o) + ox, *p_sy = sy.ptr<float>(o) + ox,
                   *p_sx = sx.ptr<float>(o) + ox, *p_sz = sz.ptr<float>(o) + ox;
       const float *p_re = fr.edge.ptr<float>(o) + ox, *p_se = fs.edge.ptr<float>(o) + ox,
                   *p_rp = fr.point.ptr<float>(o) + ox, *p_sp = fs.point.ptr<float>(o) + ox;
+      // Branch-free over the whole row so it vectorises; far pixels are zeroed afterwards.
       for (int i = 0; i < inner.width; ++i) {
-        if (skip && !skip[i]) continue;
         float l1, a1, b1, l2, a2, b2;
         filtered_to_hunt(p_ry[i], p_rx[i], p_rz[i], l1, a1, b1);
         filtered_to_hunt(p_sy[i], p_sx[i], p_sz[i], l2, a2, b2);
-        const float dist = hyab(l1, a1, b1, l2, a2, b2);
-        if (dist <= 0.0f) continue;
-        const float e = std::pow(dist, kQc);
-        float colour = e < knee ? e * (kPt / knee) : kPt + (e - knee) / (k.cmax - knee) * (1 - kPt);
-        colour = std::min(colour, 1.0f);
+        const float e = fast_pow(hyab(l1, a1, b1, l2, a2, b2), kQc);
+        const float low = e * low_gain, high = kPt + (e - kn) * high_gain;
+        const float colour = std::min(e < kn ? low : high, 1.0f);
         const float de = std::abs(p_re[i] - p_se[i]), dp = std::abs(p_rp[i] - p_sp[i]);
-        const float feature = std::sqrt(std::max(de, dp) * float(M_SQRT1_2));
-        const float err = std::pow(colour, 1.0f - std::min(feature, 1.0f));
-        if (out) out[i] = err;
-        weight[std::min(kBins - 1, int(err * kBins))] += err;
-        total += err;
-        peak = std::max(peak, err);
+        const float feature = std::min(std::sqrt(std::max(de, dp) * float(M_SQRT1_2)), 1.0f);
+        err[i] = fast_pow(colour, 1.0f - feature);
+      }
+      const uint8_t* keep = near.empty() ? nullptr : near.ptr<uint8_t>(inner.y + r) + inner.x;
+      float* out = want_map ? res.map.ptr<float>(inner.y + r) + inner.x : nullptr;
+      for (int i = 0; i < inner.width; ++i) {
+        const float v = (keep && !keep[i]) ? 0.0f : err[i];
+        if (out) out[i] = v;
+        if (v <= 0.0f) continue;
+        weight[std::min(kBins - 1, int(v * kBins))] += v;
+        total += v;
+        peak = std::max(peak, v);
       }
     }
   });

@@ -14,7 +14,8 @@ struct ImageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads any image OpenImageIO understands and converts it with to_rgba8. Throws ImageError naming the path.
+// Reads any image OpenImageIO understands and converts it with to_rgba8. Throws ImageError naming
+// the path.
 cv::Mat load_rgba8(const std::string& path);
 
 // Writes an RGBA8 (or RGB8) image as PNG. Throws ImageError on failure.

@@ -38,9 +38,11 @@ std::string describe(const Finding& f, Language lang) {
   const bool en = lang == Language::kEnglish;
   const std::string px = std::to_string(f.pixels);
   switch (f.kind) {
-    case FindingKind::kShifted: return shift_text(f.dx, f.dy, lang);
+    case FindingKind::kShifted:
+      return shift_text(f.dx, f.dy, lang);
     case FindingKind::kMirrored:
-      if (f.axis == 'h') return en ? "drawing mirrored left-right" : "desenul este oglindit stânga-dreapta";
+      if (f.axis == 'h')
+        return en ? "drawing mirrored left-right" : "desenul este oglindit stânga-dreapta";
       return en ? "drawing mirrored top-bottom" : "desenul este oglindit sus-jos";
     case FindingKind::kScaled:
       if (std::abs(f.scale_x - f.scale_y) < 0.03) {
@@ -50,7 +52,8 @@ std::string describe(const Finding& f, Language lang) {
       return en ? "drawing scaled " + number(f.scale_x, 2, lang) + "x horizontally and " +
                       number(f.scale_y, 2, lang) + "x vertically"
                 : "desenul este scalat de " + number(f.scale_x, 2, lang) +
-                      " ori pe orizontală și de " + number(f.scale_y, 2, lang) + " ori pe verticală";
+                      " ori pe orizontală și de " + number(f.scale_y, 2, lang) +
+                      " ori pe verticală";
     case FindingKind::kMissingObject:
       return en ? "missing object: " + px + " reference pixels not drawn"
                 : "obiect lipsă: " + px + " pixeli din referință nu sunt desenați";
@@ -77,13 +80,19 @@ std::string summary(const Result& r, Language lang) {
   const bool en = lang == Language::kEnglish;
   std::string s;
   switch (r.status) {
-    case Status::kIdentical: s = en ? "identical to the reference" : "identic cu referința"; break;
+    case Status::kIdentical:
+      s = en ? "identical to the reference" : "identic cu referința";
+      break;
     case Status::kSizeMismatch: {
-      auto size = [](cv::Size z) { return std::to_string(z.width) + "x" + std::to_string(z.height); };
+      auto size = [](cv::Size z) {
+        return std::to_string(z.width) + "x" + std::to_string(z.height);
+      };
       return en ? "image is " + size(r.sub_size) + " but the reference is " + size(r.ref_size)
                 : "imaginea are " + size(r.sub_size) + " dar referința are " + size(r.ref_size);
     }
-    case Status::kMatch: s = en ? "matches the reference" : "corespunde referinței"; break;
+    case Status::kMatch:
+      s = en ? "matches the reference" : "corespunde referinței";
+      break;
     case Status::kMismatch:
       s = en ? "does not match the reference (" + number(100 * r.mismatch_ratio, 2, lang) +
                    "% of pixels differ)"
@@ -116,8 +125,10 @@ json to_json(const Result& r, const std::map<std::string, std::string>& evidence
   j["ssim"] = figure(r.ssim);
   j["ssim_channels"] = sized ? json(r.ssim_channels) : json(nullptr);
   j["flip_mean"] = figure(r.flip_mean);
-  j["flip"] = {{"mean", figure(r.flip_mean)},           {"weighted_q1", figure(r.flip_q1)},
-               {"weighted_median", figure(r.flip_median)}, {"weighted_q3", figure(r.flip_q3)},
+  j["flip"] = {{"mean", figure(r.flip_mean)},
+               {"weighted_q1", figure(r.flip_q1)},
+               {"weighted_median", figure(r.flip_median)},
+               {"weighted_q3", figure(r.flip_q3)},
                {"max", figure(r.flip_max)}};
   j["iou"] = figure(r.iou);
   j["aligned_iou"] = figure(r.aligned_iou);
@@ -128,12 +139,10 @@ json to_json(const Result& r, const std::map<std::string, std::string>& evidence
                   {"mismatch_mean", figure(r.delta_e_mismatch_mean)},
                   {"pixels", r.common_foreground}};
   auto rect = [](const cv::Rect& b) { return json{b.x, b.y, b.width, b.height}; };
-  j["shape"] = {{"bbox_reference", rect(r.shape.bbox_ref)},
-                {"bbox_submitted", rect(r.shape.bbox_sub)},
-                {"scale", {r.shape.scale_x, r.shape.scale_y}},
-                {"iou_normalized", r.shape.iou_normalized},
-                {"iou_mirror_h", r.shape.iou_mirror_h},
-                {"iou_mirror_v", r.shape.iou_mirror_v}};
+  j["shape"] = {
+      {"bbox_reference", rect(r.shape.bbox_ref)},    {"bbox_submitted", rect(r.shape.bbox_sub)},
+      {"scale", {r.shape.scale_x, r.shape.scale_y}}, {"iou_normalized", r.shape.iou_normalized},
+      {"iou_mirror_h", r.shape.iou_mirror_h},        {"iou_mirror_v", r.shape.iou_mirror_v}};
   j["failed_gates"] = r.failed_gates;
   j["findings"] = json::array();
   for (const Finding& f : r.findings) {

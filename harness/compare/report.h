@@ -16,6 +16,7 @@ std::string summary(const Result& r, Language lang);
 std::string describe(const Finding& f, Language lang);
 
 // evidence: name -> path, as returned by write_evidence; omitted from the JSON when empty.
-nlohmann::ordered_json to_json(const Result& r, const std::map<std::string, std::string>& evidence = {});
+nlohmann::ordered_json to_json(const Result& r,
+                               const std::map<std::string, std::string>& evidence = {});
 
 }  // namespace glgrade::compare

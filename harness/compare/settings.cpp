@@ -15,8 +15,8 @@ int get_int(const json& v, const std::string& key, int lo, int hi) {
   if (!v.is_number_integer() && !v.is_number_unsigned()) fail(key, "expected an integer");
   const auto n = v.get<long long>();
   if (n < lo || n > hi) {
-    fail(key, std::to_string(n) + " is outside [" + std::to_string(lo) + ", " +
-                  std::to_string(hi) + "]");
+    fail(key, std::to_string(n) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                  "]");
   }
   return static_cast<int>(n);
 }

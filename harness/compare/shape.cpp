@@ -40,7 +40,8 @@ cv::Mat foreground_mask(const cv::Mat& rgba, const std::array<int, 3>& bg, int t
     const uint8_t* m = care.empty() ? nullptr : care.ptr<uint8_t>(y);
     uint8_t* o = fg.ptr<uint8_t>(y);
     for (int x = 0; x < rgba.cols; ++x, p += 4) {
-      const int d = std::max({std::abs(p[0] - bg[0]), std::abs(p[1] - bg[1]), std::abs(p[2] - bg[2])});
+      const int d =
+          std::max({std::abs(p[0] - bg[0]), std::abs(p[1] - bg[1]), std::abs(p[2] - bg[2])});
       o[x] = (d > threshold && (!m || m[x])) ? 255 : 0;
     }
   }
@@ -131,7 +132,8 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
     bool moved = false;
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        if (dx || dy) moved |= consider(centre + cv::Point(dx, dy), score(centre + cv::Point(dx, dy)));
+        if (dx || dy)
+          moved |= consider(centre + cv::Point(dx, dy), score(centre + cv::Point(dx, dy)));
       }
     }
     if (!moved) break;

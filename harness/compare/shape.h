@@ -18,7 +18,7 @@ cv::Mat foreground_mask(const cv::Mat& rgba, const std::array<int, 3>& bg, int t
 double iou(const cv::Mat& a, const cv::Mat& b);  // of two CV_8U masks; 1 when both are empty
 
 struct Offset {
-  int dx = 0, dy = 0;      // submitted content sits at reference position + (dx, dy)
+  int dx = 0, dy = 0;                  // submitted content sits at reference position + (dx, dy)
   int64_t disagreement_at_zero = 0;    // foreground XOR without shifting
   int64_t disagreement_at_offset = 0;  // foreground XOR after shifting by (dx, dy)
 };

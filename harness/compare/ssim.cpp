@@ -7,7 +7,7 @@
 namespace glgrade::compare {
 namespace {
 
-constexpr int kRadius = 5;  // 11x11 window
+constexpr int kRadius = 5;       // 11x11 window
 constexpr float kC1 = 6.5025f;   // (0.01 * 255)^2
 constexpr float kC2 = 58.5225f;  // (0.03 * 255)^2
 
@@ -26,8 +26,7 @@ cv::Mat blur(const cv::Mat& m) {
 
 }  // namespace
 
-SsimResult ssim_rgb(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& changed,
-                    bool want_map) {
+SsimResult ssim_rgb(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& changed, bool want_map) {
   CV_Assert(ref.type() == CV_8UC4 && sub.type() == CV_8UC4 && ref.size() == sub.size());
   SsimResult res;
   if (ref.empty()) return res;

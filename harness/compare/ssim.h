@@ -8,9 +8,9 @@
 namespace glgrade::compare {
 
 struct SsimResult {
-  double mean = 1.0;                  // average of the R, G, B channel means
+  double mean = 1.0;  // average of the R, G, B channel means
   std::array<double, 3> channel{1, 1, 1};
-  cv::Mat map;                        // CV_32F min over channels, only when requested
+  cv::Mat map;  // CV_32F min over channels, only when requested
 };
 
 // ref, sub: CV_8UC4 (alpha unused) of equal size. changed: optional CV_8U mask of pixels

@@ -1,3 +1,5 @@
+#include "harness/compare/cli.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -5,7 +7,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "harness/compare/cli.h"
 #include "harness/compare/image_io.h"
 #include "synth.h"
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "harness/compare/colour.h"
+
+#include <gtest/gtest.h>
 
 namespace glgrade::compare {
 namespace {

@@ -1,8 +1,9 @@
+#include "harness/compare/compare.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
-#include "harness/compare/compare.h"
 #include "synth.h"
 
 namespace glgrade::compare {
@@ -286,8 +287,8 @@ TEST(Evidence, DiffMarksMissingExtraAndColourDifferently) {
   const Comparison c = compare_images(synth::frame(), synth::frame(changed), Settings{});
   const cv::Mat& d = c.evidence.diff;
   EXPECT_EQ(d.at<cv::Vec4b>(65, 135), (cv::Vec4b{0, 90, 255, 255}));  // ball centre: missing
-  EXPECT_EQ(d.at<cv::Vec4b>(30, 30), (cv::Vec4b{0, 170, 0, 255}));   // extra ball
-  EXPECT_EQ(d.at<cv::Vec4b>(75, 80), (cv::Vec4b{230, 0, 0, 255}));   // box colour
+  EXPECT_EQ(d.at<cv::Vec4b>(30, 30), (cv::Vec4b{0, 170, 0, 255}));    // extra ball
+  EXPECT_EQ(d.at<cv::Vec4b>(75, 80), (cv::Vec4b{230, 0, 0, 255}));    // box colour
   const cv::Vec4b calm = d.at<cv::Vec4b>(140, 190);
   EXPECT_EQ(calm[0], calm[1]);  // untouched background is grey
   EXPECT_GE(calm[0], 160);

@@ -1,18 +1,21 @@
-#include <gtest/gtest.h>
-
 #include "harness/compare/deviation.h"
+
+#include <gtest/gtest.h>
 
 namespace glgrade::compare {
 namespace {
 
 const std::array<int, 4> kThr{12, 12, 12, 12};
 
-cv::Mat flat(int w, int h, cv::Vec4b c) { return cv::Mat(h, w, CV_8UC4, cv::Scalar(c[0], c[1], c[2], c[3])); }
+cv::Mat flat(int w, int h, cv::Vec4b c) {
+  return cv::Mat(h, w, CV_8UC4, cv::Scalar(c[0], c[1], c[2], c[3]));
+}
 
 TEST(Deviation, ChannelDifferenceAtThresholdPassesOneAboveFails) {
   const cv::Mat ref = flat(8, 8, {100, 100, 100, 255});
   EXPECT_EQ(deviation_compare(ref, flat(8, 8, {100, 112, 100, 255}), kThr, 1, false, {}).errors, 0);
-  EXPECT_EQ(deviation_compare(ref, flat(8, 8, {100, 113, 100, 255}), kThr, 1, false, {}).errors, 64);
+  EXPECT_EQ(deviation_compare(ref, flat(8, 8, {100, 113, 100, 255}), kThr, 1, false, {}).errors,
+            64);
 }
 
 TEST(Deviation, ShiftWithinRadiusPassesBeyondFails) {

@@ -1,13 +1,16 @@
+#include "harness/compare/flip.h"
+
 #include <gtest/gtest.h>
 
 #include "harness/compare/deviation.h"
-#include "harness/compare/flip.h"
 #include "synth.h"
 
 namespace glgrade::compare {
 namespace {
 
-cv::Mat flat(int w, int h, cv::Scalar rgb) { return cv::Mat(h, w, CV_8UC4, rgb + cv::Scalar(0, 0, 0, 255)); }
+cv::Mat flat(int w, int h, cv::Scalar rgb) {
+  return cv::Mat(h, w, CV_8UC4, rgb + cv::Scalar(0, 0, 0, 255));
+}
 
 TEST(Flip, IdenticalImagesHaveZeroError) {
   const cv::Mat a = synth::frame();

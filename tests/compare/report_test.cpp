@@ -1,6 +1,7 @@
+#include "harness/compare/report.h"
+
 #include <gtest/gtest.h>
 
-#include "harness/compare/report.h"
 #include "synth.h"
 
 namespace glgrade::compare {
@@ -40,8 +41,9 @@ TEST(Report, MissingObjectSummaryGivesThePixelCount) {
   missing.with_ball = false;
   const Result r = run(synth::frame(), synth::frame(missing));
   const std::string px = std::to_string(r.missing_pixels);
-  EXPECT_NE(summary(r, Language::kEnglish).find("missing object: " + px + " reference pixels not drawn"),
-            std::string::npos);
+  EXPECT_NE(
+      summary(r, Language::kEnglish).find("missing object: " + px + " reference pixels not drawn"),
+      std::string::npos);
   EXPECT_NE(summary(r, Language::kRomanian).find("obiect lipsă: " + px), std::string::npos);
 }
 

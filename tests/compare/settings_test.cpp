@@ -1,8 +1,8 @@
+#include "harness/compare/settings.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
-
-#include "harness/compare/settings.h"
 
 namespace glgrade::compare {
 namespace {
@@ -60,7 +60,8 @@ TEST(Settings, ThresholdAcceptsScalarOrPerChannel) {
 }
 
 TEST(Settings, IgnoreRegionsInBothForms) {
-  const Settings s = parse_settings(R"({"ignore": [[1, 2, 3, 4], {"x": 5, "y": 6, "w": 7, "h": 8}]})");
+  const Settings s =
+      parse_settings(R"({"ignore": [[1, 2, 3, 4], {"x": 5, "y": 6, "w": 7, "h": 8}]})");
   ASSERT_EQ(s.ignore.size(), 2u);
   EXPECT_EQ(s.ignore[1].x, 5);
   EXPECT_EQ(s.ignore[1].h, 8);

@@ -1,12 +1,15 @@
+#include "harness/compare/shape.h"
+
 #include <gtest/gtest.h>
 
-#include "harness/compare/shape.h"
 #include "synth.h"
 
 namespace glgrade::compare {
 namespace {
 
-cv::Mat fg(const cv::Mat& img) { return foreground_mask(img, {0, 0, 0}, 24, {}); }
+cv::Mat fg(const cv::Mat& img) {
+  return foreground_mask(img, {0, 0, 0}, 24, {});
+}
 
 TEST(Background, IsTheMostFrequentBorderColour) {
   cv::Mat img(20, 20, CV_8UC4, cv::Scalar(10, 20, 30, 255));

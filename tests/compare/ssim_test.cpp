@@ -1,10 +1,11 @@
+#include "harness/compare/ssim.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/quality.hpp>
 
 #include "harness/compare/deviation.h"
-#include "harness/compare/ssim.h"
 #include "synth.h"
 
 namespace glgrade::compare {

@@ -14,8 +14,8 @@ using Rgb = std::array<int, 3>;
 using Scene = std::function<std::optional<Rgb>(double x, double y)>;
 
 struct View {
-  double cx, cy;            // pixel position of the scene origin
-  double sx = 1, sy = 1;    // pixels per scene unit (negative = mirrored)
+  double cx, cy;          // pixel position of the scene origin
+  double sx = 1, sy = 1;  // pixels per scene unit (negative = mirrored)
 };
 
 inline cv::Mat render(int w, int h, const View& v, const Scene& scene, Rgb bg = {0, 0, 0}) {
@@ -53,6 +53,8 @@ inline Scene scene(Shapes s = {}) {
   };
 }
 
-inline cv::Mat frame(Shapes s = {}, View v = {100, 75}) { return render(200, 150, v, scene(s)); }
+inline cv::Mat frame(Shapes s = {}, View v = {100, 75}) {
+  return render(200, 150, v, scene(s));
+}
 
 }  // namespace glgrade::compare::synth
