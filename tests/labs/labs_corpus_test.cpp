@@ -2,23 +2,22 @@
 // `glgrade run` under its event script and checks what the grader would rely on: the run ends
 // the way the script says, every capture arrives, no frame is blank, and for a handful of
 // programs a pixel of known colour is where the program puts it.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <set>
-#include <string>
-#include <vector>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <set>
+#include <string>
+#include <vector>
 
 extern char** environ;
 
@@ -30,12 +29,14 @@ using nlohmann::json;
 const fs::path kLabs = REFERENCE_LABS_DIR;
 
 struct Program {
-  std::string rel;              // e.g. "lab02/patrat.c"
+  std::string rel;  // e.g. "lab02/patrat.c"
   fs::path source, script;
-  std::vector<fs::path> data;   // the .bmp files of the program's folder
+  std::vector<fs::path> data;  // the .bmp files of the program's folder
 };
 
-void PrintTo(const Program& p, std::ostream* os) { *os << p.rel; }
+void PrintTo(const Program& p, std::ostream* os) {
+  *os << p.rel;
+}
 
 std::vector<Program> discover() {
   std::vector<Program> out;
@@ -57,7 +58,8 @@ std::vector<Program> discover() {
       out.push_back(p);
     }
   }
-  std::sort(out.begin(), out.end(), [](const Program& a, const Program& b) { return a.rel < b.rel; });
+  std::sort(out.begin(), out.end(),
+            [](const Program& a, const Program& b) { return a.rel < b.rel; });
   return out;
 }
 
@@ -188,10 +190,12 @@ TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
   EXPECT_EQ(r.report.value("verdict", ""), "ok") << describe(r);
 
   std::vector<std::string> got;
-  for (const auto& c : r.report.value("captures", json::array())) got.push_back(c.value("name", ""));
+  for (const auto& c : r.report.value("captures", json::array()))
+    got.push_back(c.value("name", ""));
   ASSERT_EQ(got, script_captures(script)) << describe(r);
 
-  const auto exempt = kUniformByDesign.count(p.rel) ? kUniformByDesign.at(p.rel) : std::set<std::string>{};
+  const auto exempt =
+      kUniformByDesign.count(p.rel) ? kUniformByDesign.at(p.rel) : std::set<std::string>{};
   for (const auto& c : r.report["captures"]) {
     const std::string name = c.value("name", "");
     const fs::path f = capture_file(r, name);
@@ -205,7 +209,9 @@ TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, ReferenceLabs, testing::ValuesIn(discover()),
-                         [](const testing::TestParamInfo<Program>& i) { return safe_name(i.param.rel); });
+                         [](const testing::TestParamInfo<Program>& i) {
+                           return safe_name(i.param.rel);
+                         });
 
 TEST(ReferenceLabsCorpus, HasEveryLabAndTheTextbookExamples) {
   std::set<std::string> dirs;
@@ -323,11 +329,13 @@ TEST(ReferenceLabsProbe, BmpTextureIsLoadedUprightAndInRgbOrder) {
   ASSERT_TRUE(r.report.is_object()) << describe(r);
   // 400x200, x in [-5, 5], y in [-2.5, 2.5]; covor.bmp on x in [-2.1, -0.1], y in [-1, 1]:
   // its red square is at the bottom-left, its green bar near the top.
-  EXPECT_TRUE(near(pixel(r, "initial", 131, 125), 220, 30, 30, 12)) << pixel(r, "initial", 131, 125);
+  EXPECT_TRUE(near(pixel(r, "initial", 131, 125), 220, 30, 30, 12))
+      << pixel(r, "initial", 131, 125);
   EXPECT_TRUE(near(pixel(r, "initial", 132, 75), 30, 200, 60, 12)) << pixel(r, "initial", 132, 75);
   // marmura.bmp on x in [0.1, 2.1]: magenta block at its top-right corner only.
   EXPECT_TRUE(near(pixel(r, "initial", 279, 65), 230, 0, 230, 12)) << pixel(r, "initial", 279, 65);
-  EXPECT_FALSE(near(pixel(r, "initial", 279, 135), 230, 0, 230, 40)) << pixel(r, "initial", 279, 135);
+  EXPECT_FALSE(near(pixel(r, "initial", 279, 135), 230, 0, 230, 40))
+      << pixel(r, "initial", 279, 135);
 }
 
 TEST(ReferenceLabsProbe, StencilKeepsTheBlueSphereInsideTheDiamond) {
@@ -351,7 +359,8 @@ TEST(ReferenceLabsProbe, IdleAnimationStopsWhenTheIdleFunctionIsCleared) {
 TEST(ReferenceLabsProbe, SleepLoopInDisplayAnimatesInVirtualTime) {
   const RunResult r = run_glgrade(program("lab07/app3_cub_sleep.c"));
   ASSERT_TRUE(r.report.is_object()) << describe(r);
-  const std::string a = capture_sha(r, "t700"), b = capture_sha(r, "t1400"), c = capture_sha(r, "t3500");
+  const std::string a = capture_sha(r, "t700"), b = capture_sha(r, "t1400"),
+                    c = capture_sha(r, "t3500");
   EXPECT_NE(a, b);
   EXPECT_NE(b, c);
   EXPECT_NE(a, c);
@@ -362,6 +371,34 @@ TEST(ReferenceLabsProbe, ClickSwapsTheTransparentCubeAndTheSphereAndBack) {
   ASSERT_TRUE(r.report.is_object()) << describe(r);
   EXPECT_NE(capture_sha(r, "front"), capture_sha(r, "from_behind"));
   EXPECT_EQ(capture_sha(r, "front"), capture_sha(r, "front_again"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ReferenceLabsTrace, CircleRecordsEachPrimitiveModeAfterItsKeyPress) {
+  const RunResult r = run_glgrade(program("lab03/app1_cerc.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // Per-capture traces are cumulative: POINTS first, LINE_LOOP after one SPACE, POLYGON after two.
+  std::map<std::string, json> modes;
+  for (const auto& c : r.report["captures"]) modes[c.value("name", "")] = c["trace"]["begin_modes"];
+  EXPECT_FALSE(modes["points"].contains("GL_LINE_LOOP")) << modes["points"];
+  EXPECT_TRUE(modes["line_loop"].contains("GL_LINE_LOOP")) << modes["line_loop"];
+  EXPECT_FALSE(modes["line_loop"].contains("GL_POLYGON")) << modes["line_loop"];
+  EXPECT_TRUE(modes["polygon"].contains("GL_POLYGON")) << modes["polygon"];
+}
+
+TEST(ReferenceLabsTrace, QuadricsProgramCallsEachGluShapeItDraws) {
+  const RunResult r = run_glgrade(program("lab04/app2_cvadrice.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  const json& calls = r.report["trace"]["calls"];
+  // One frame per capture (two captures): 8 cylinders, 5 discs, 2 partial discs, 1 sphere each.
+  EXPECT_GE(calls.value("gluCylinder", 0), 8) << calls;
+  EXPECT_GE(calls.value("gluDisk", 0), 5) << calls;
+  EXPECT_GE(calls.value("gluPartialDisk", 0), 2) << calls;
+  EXPECT_GE(calls.value("gluSphere", 0), 1) << calls;
+  EXPECT_EQ(calls.value("glBegin", 0), 0) << "the quadrics program has no glBegin of its own";
 }
 
 }  // namespace
