@@ -25,9 +25,7 @@ int main(int argc, char** argv) {
   }
   std::string cmd = argv[1];
   if (cmd == "run") return glgrade::cli::run_command(argc - 1, argv + 1);
-#ifdef GLGRADE_HAVE_COMPARE
   if (cmd == "compare") return glgrade::cli::compare_command(argc - 1, argv + 1);
-#endif
   std::fprintf(stderr, "glgrade: unknown command \"%s\"\n", cmd.c_str());
   usage(stderr);
   return 2;

@@ -1,10 +1,10 @@
 // Compiling and linking a submission into student.so, one sandboxed step.
 //
 // All GL, GLU and aux calls of the student's objects are redirected (ld --wrap) to counting
-// wrappers in libglgrade_runtime.so, so the link needs nothing but that library and libc/libm:
-// with lld it takes milliseconds. A precompiled prefix header (windows.h, GL, GLU, GLAUX and the
-// C headers Visual C made visible) makes the compile cheaper than compiling against the plain
-// system GL headers.
+// wrappers in libglgrade_runtime.so, so the link needs nothing but that library and libc/libm.
+// It uses gold: lld loads libLLVM at every start, which costs twice gold's whole link here.
+// A precompiled prefix header (windows.h, GL, GLU, GLAUX and the C headers Visual C made
+// visible) keeps the compile at the cost of compiling against the plain system GL headers.
 #pragma once
 
 #include <string>

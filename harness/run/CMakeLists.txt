@@ -1,11 +1,11 @@
 # The run stage (host side): staging, the two sandboxed steps, reading results, run.json.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 find_package(OpenSSL REQUIRED)
 
 add_library(glgrade_run STATIC image_file.cpp install.cpp results.cpp run.cpp staging.cpp)
 target_include_directories(glgrade_run PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/harness)
 target_link_libraries(glgrade_run PUBLIC glgrade_build glgrade_script glgrade_sandbox
-  nlohmann_json::nlohmann_json PRIVATE PkgConfig::OIIO OpenSSL::Crypto)
+  nlohmann_json::nlohmann_json PRIVATE PkgConfig::PNG OpenSSL::Crypto)
 if(TARGET glgrade-vrml)
   set(vrml_renderer $<TARGET_FILE:glgrade-vrml>)
 else()
