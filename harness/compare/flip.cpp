@@ -252,7 +252,8 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
   std::vector<double> weight(kBins, 0.0);
   double total = 0;
   float peak = 0;
-  for_each_dirty_span(ref.size(), changed, k.margin, [&](cv::Rect inner, cv::Rect outer) {
+  // Spans of 256 px keep each float plane near 90 KiB at ppd 67.
+  for_each_dirty_span(ref.size(), changed, k.margin, 256, [&](cv::Rect inner, cv::Rect outer) {
     const Planes pr = to_ycxcz(ref(outer), lut), ps = to_ycxcz(sub(outer), lut);
     const cv::Mat ry = csf_filter(pr.y, k.colour[0]), rx = csf_filter(pr.cx, k.colour[1]),
                   rz = csf_filter(pr.cz, k.colour[2]);

@@ -34,7 +34,8 @@ SsimResult ssim_rgb(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& chang
   // Start from "every pixel is 1" and replace the contribution of the visited spans.
   const double n = double(ref.total());
   std::array<double, 3> sum{n, n, n};
-  for_each_dirty_span(ref.size(), changed, kRadius, [&](cv::Rect inner, cv::Rect outer) {
+  // 138 x 74 px of 3-channel float = 120 KiB per temporary.
+  for_each_dirty_span(ref.size(), changed, kRadius, 128, [&](cv::Rect inner, cv::Rect outer) {
     const cv::Mat x = rgb_float(ref(outer)), y = rgb_float(sub(outer));
     const cv::Mat mx = blur(x), my = blur(y);
     const cv::Mat sxx = blur(x.mul(x)), syy = blur(y.mul(y)), sxy = blur(x.mul(y));

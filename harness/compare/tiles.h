@@ -13,8 +13,12 @@ inline constexpr int kTileSize = 64;
 
 // fn(inner, outer): inner = pixels whose value is wanted, outer = inner grown by margin.
 // changed: CV_8U, non-zero where the images differ; empty means "everything may differ".
+// max_span: widest inner span, px. Callers size it so each per-span temporary stays below
+// glibc's mmap threshold (128 KiB): big blocks are mapped and unmapped on every allocation,
+// and on this kind of VM each first touch of a page costs ~10 us.
 template <typename Fn>
-void for_each_dirty_span(const cv::Size size, const cv::Mat& changed, int margin, Fn&& fn) {
+void for_each_dirty_span(const cv::Size size, const cv::Mat& changed, int margin, int max_span,
+                         Fn&& fn) {
   const cv::Rect image(0, 0, size.width, size.height);
   auto grow = [&](cv::Rect r) {
     return cv::Rect(r.x - margin, r.y - margin, r.width + 2 * margin, r.height + 2 * margin) &
@@ -32,8 +36,8 @@ void for_each_dirty_span(const cv::Size size, const cv::Mat& changed, int margin
     for (int tx = 0; tx < size.width; tx += kTileSize) {
       const cv::Rect tile(tx, ty, std::min(kTileSize, size.width - tx), th);
       const bool dirty = changed.empty() || cv::countNonZero(changed(grow(tile))) > 0;
+      if (!dirty || (span_start >= 0 && tx - span_start + kTileSize > max_span)) flush(tx);
       if (dirty && span_start < 0) span_start = tx;
-      if (!dirty) flush(tx);
     }
     flush(size.width);
   }
