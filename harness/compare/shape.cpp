@@ -139,7 +139,7 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
     if (!moved) break;
   }
   const bool in_range = std::abs(best.dx) <= max_offset && std::abs(best.dy) <= max_offset;
-  if (!in_range || 4 * best.disagreement_at_offset > 3 * best.disagreement_at_zero) {
+  if (!in_range || 10 * best.disagreement_at_offset > 9 * best.disagreement_at_zero) {
     best.dx = best.dy = 0;
     best.disagreement_at_offset = best.disagreement_at_zero;
   }

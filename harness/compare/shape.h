@@ -24,7 +24,7 @@ struct Offset {
 };
 
 // Translation of fg_sub against fg_ref within +-max_offset that best explains the difference.
-// (0, 0) unless the shift removes at least a quarter of the foreground disagreement.
+// (0, 0) unless the shift removes at least a tenth of the foreground disagreement.
 Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_offset);
 
 // Moves content by (-dx, -dy), so that a submitted frame shifted by (dx, dy) lines up with the

@@ -164,6 +164,16 @@ TEST(BlindSpots, ShiftedAndMissingReportsBoth) {
   EXPECT_TRUE(has(r, FindingKind::kMissingObject));
 }
 
+TEST(BlindSpots, ShiftIsFoundEvenWhenAMissingObjectDominatesTheDifference) {
+  // The missing ball is ~80% of the foreground disagreement; the 2-px shift explains the rest.
+  Shapes missing;
+  missing.with_ball = false;
+  const Result r = run(synth::frame(), synth::frame(missing, {102, 75}));
+  EXPECT_EQ(r.offset, (std::array<int, 2>{2, 0}));
+  EXPECT_TRUE(has(r, FindingKind::kShifted));
+  EXPECT_TRUE(has(r, FindingKind::kMissingObject));
+}
+
 TEST(Gates, OffsetToleranceForgivesAShiftUpToItsValue) {
   Settings s;
   s.offset_tolerance = 7;
