@@ -8,3 +8,6 @@ std::vector<int> g_flushes;
 extern "C" void glgrade_rt_on_flush(int is_finish) {
   glgrade::trace::testing::g_flushes.push_back(is_finish);
 }
+
+// The runtime core's colour-mask hook: the trace tests only need it to exist.
+extern "C" void glgrade_rt_on_color_mask(void) {}

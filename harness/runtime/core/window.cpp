@@ -38,6 +38,10 @@ int bytes_per_pixel() { return g_cfg.format == OSMESA_RGBA ? 4 : 3; }
 
 bool make_current() {
   g_buffer.assign(static_cast<size_t>(g_w) * g_h * bytes_per_pixel(), 0);
+  // Without AUX_ALPHA the window has no alpha: GL then reads destination alpha as 1. The
+  // buffer's alpha starts at 1 and alpha writes stay masked (keep_alpha_at_one).
+  if (!g_mode.alpha())
+    for (size_t i = 3; i < g_buffer.size(); i += 4) g_buffer[i] = 255;
   return OSMesaMakeCurrent(g_ctx, g_buffer.data(), GL_UNSIGNED_BYTE, g_w, g_h);
 }
 
@@ -76,6 +80,13 @@ void black(Image& img, int w, int h) {
   img.height = h;
   img.rgba.assign(static_cast<size_t>(w) * h * 4, 0);
   for (size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;
+}
+
+void keep_alpha_at_one() {
+  if (!g_open || g_mode.alpha()) return;
+  GLboolean m[4];
+  glGetBooleanv(GL_COLOR_WRITEMASK, m);
+  if (m[3]) glColorMask(m[0], m[1], m[2], GL_FALSE);
 }
 
 }  // namespace
@@ -144,6 +155,8 @@ void open_window(const std::string& title) {
   create_context(cfg);
   make_current();
   g_open = true;
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  keep_alpha_at_one();
   glClearColor(0, 0, 0, 0);
   glClear(GL_COLOR_BUFFER_BIT);
   glLoadIdentity();
@@ -204,3 +217,4 @@ double visible_since_ms() { return g_visible_since; }
 }  // namespace glgrade::rt
 
 extern "C" void glgrade_rt_on_flush(int is_finish) { glgrade::rt::on_flush(is_finish != 0); }
+extern "C" void glgrade_rt_on_color_mask(void) { glgrade::rt::keep_alpha_at_one(); }

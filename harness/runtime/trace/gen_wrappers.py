@@ -36,6 +36,8 @@ HOOKS = {
     "glBegin": ("pre", "::glgrade::trace::detail::note_begin({0});"),
     "glFlush": ("post", "glgrade_rt_on_flush(0);"),
     "glFinish": ("post", "glgrade_rt_on_flush(1);"),
+    # A window without AUX_ALPHA keeps its (always present) alpha at 1: see window.cpp.
+    "glColorMask": ("post", "glgrade_rt_on_color_mask();"),
 }
 
 C_TYPE_KEYWORDS = {
@@ -259,7 +261,8 @@ def main():
         for p, lib in zip(everything, libs))
     gl_cpp = (HEADER_NOTE + '#include "trace_wrap_gl.h"\n#include "trace_table.h"\n'
               "#include <type_traits>\n\n"
-              'extern "C" void glgrade_rt_on_flush(int is_finish);\n\n'
+              'extern "C" void glgrade_rt_on_flush(int is_finish);\n'
+              'extern "C" void glgrade_rt_on_color_mask(void);\n\n'
               "namespace glgrade::trace::detail {\n"
               f"std::uint64_t g_counts[kFunctionCount];\n"
               "const FunctionInfo kFunctions[kFunctionCount] = {\n" + table_rows + "};\n"
