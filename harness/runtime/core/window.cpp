@@ -38,11 +38,18 @@ int bytes_per_pixel() { return g_cfg.format == OSMESA_RGBA ? 4 : 3; }
 
 bool make_current() {
   g_buffer.assign(static_cast<size_t>(g_w) * g_h * bytes_per_pixel(), 0);
-  // Without AUX_ALPHA the window has no alpha: GL then reads destination alpha as 1. The
-  // buffer's alpha starts at 1 and alpha writes stay masked (keep_alpha_at_one).
-  if (!g_mode.alpha())
-    for (size_t i = 3; i < g_buffer.size(); i += 4) g_buffer[i] = 255;
-  return OSMesaMakeCurrent(g_ctx, g_buffer.data(), GL_UNSIGNED_BYTE, g_w, g_h);
+  if (!OSMesaMakeCurrent(g_ctx, g_buffer.data(), GL_UNSIGNED_BYTE, g_w, g_h)) return false;
+  // Without AUX_ALPHA the window has no alpha: GL then reads destination alpha as 1. Gallium's
+  // OSMesa renders into its own buffer (copied into ours on flush), so the alpha is set to 1
+  // by a clear; alpha writes then stay masked (keep_alpha_at_one).
+  if (!g_mode.alpha()) {
+    glPushAttrib(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPopAttrib();
+  }
+  return true;
 }
 
 void create_context(const Config& cfg) {

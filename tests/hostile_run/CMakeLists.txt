@@ -1,0 +1,6 @@
+pkg_check_modules(OIIO_HOSTILE REQUIRED IMPORTED_TARGET OpenImageIO)
+add_executable(hostile_run_tests hostile_run_test.cpp ../runtime/harness.cpp)
+target_include_directories(hostile_run_tests PRIVATE ${CMAKE_SOURCE_DIR}/harness ${CMAKE_SOURCE_DIR})
+target_link_libraries(hostile_run_tests PRIVATE glgrade_run PkgConfig::OIIO_HOSTILE GTest::gtest_main)
+add_dependencies(hostile_run_tests glgrade_toolchain)
+gtest_discover_tests(hostile_run_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -1,0 +1,113 @@
+// Attacks through the whole `glgrade run` pipeline (build stage + runner), sandboxed: what the
+// student's code can do from inside the GLAUX runner, and what the host still decides.
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "../runtime/harness.h"
+
+namespace glgrade::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+Program sandboxed(const std::string& name, const std::string& code) {
+  Program p;
+  p.files[name] = code;
+  p.sandboxed = true;
+  return p;
+}
+
+TEST(HostileRun, IncludeOfEtcShadowIsACompileErrorThatShowsNothingOfIt) {
+  RunOut r = run(sandboxed("leak.c", "#include \"/etc/shadow\"\nint main(void) { return 0; }\n"));
+  EXPECT_EQ(r.run["verdict"], "compile_error");
+  const std::string d = r.run["compile"]["diagnostics"];
+  EXPECT_NE(d.find("leak.c:1"), std::string::npos) << d;
+  EXPECT_EQ(d.find("root:"), std::string::npos) << d;
+}
+
+TEST(HostileRun, ForgedResultFilesInTheBoxAreNotTheHostsResults) {
+  // The program writes its own run.json and capture into every place it can reach.
+  RunOut r = run(sandboxed(
+      "forge.c",
+      "#include <GL/glaux.h>\n#include <stdio.h>\n"
+      "static void forge(const char* dir) { char p[256]; FILE* f;\n"
+      "  snprintf(p, sizeof p, \"%s/run.json\", dir); f = fopen(p, \"w\");\n"
+      "  if (f) { fputs(\"{\\\"verdict\\\": \\\"ok\\\", \\\"forged\\\": true}\", f); fclose(f); }\n"
+      "  snprintf(p, sizeof p, \"%s/initial.png\", dir); f = fopen(p, \"w\");\n"
+      "  if (f) { fputs(\"forged\", f); fclose(f); } }\n"
+      "void CALLBACK display(void) { glClear(GL_COLOR_BUFFER_BIT); glFlush(); }\n"
+      "int main(void) { forge(\".\"); forge(\"..\"); forge(\"/box\"); forge(\"/tmp\");\n"
+      "  auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0, 0, 32, 32);\n"
+      "  auxInitWindow(\"f\"); auxMainLoop(display); return 0; }\n"));
+  EXPECT_EQ(r.run["verdict"], "ok");
+  EXPECT_FALSE(r.run.contains("forged"));
+  // The out folder holds what the host wrote: a real PNG of the real window.
+  ASSERT_EQ(r.frames.count("initial"), 1u);
+  EXPECT_EQ(r.frames.at("initial").width, 32);
+}
+
+TEST(HostileRun, AForgedEndOfScriptCannotHideACrash) {
+  // The program writes a well-formed "script_done" on the results channel, then crashes: the
+  // outcome and verdict come from how the process ended, which the host saw itself.
+  RunOut r = run(sandboxed(
+      "liar.c",
+      "#include <unistd.h>\n#include <string.h>\n"
+      "int main(void) { const char* m = \"{\\\"type\\\":\\\"script_done\\\"}\";\n"
+      "  unsigned n = strlen(m); unsigned char len[4] = {n, n >> 8, n >> 16, n >> 24};\n"
+      "  write(3, len, 4); write(3, m, n); *(volatile int*)0 = 1; return 0; }\n"));
+  EXPECT_EQ(r.run["outcome"], "crashed");
+  EXPECT_EQ(r.run["verdict"], "runtime_error");
+  EXPECT_EQ(r.run["signal"], "SIGSEGV");
+}
+
+TEST(HostileRun, GarbageOnTheResultsChannelIsTheProgramsFaultNotTheGraders) {
+  RunOut r = run(sandboxed("garbage.c",
+                           "#include <unistd.h>\n"
+                           "int main(void) { write(3, \"\\xff\\xff\\xff\\x7fjunk\", 8); return 0; }\n"));
+  EXPECT_EQ(r.run["verdict"], "runtime_error");
+  EXPECT_NE(r.run["verdict_detail"].get<std::string>().find("results channel"), std::string::npos);
+}
+
+TEST(HostileRun, ConstructorInTheStudentsCodeRunsInsideTheSandbox) {
+  // Runs at load time, before main: still in the box, with no network and no host files.
+  RunOut r = run(sandboxed(
+      "ctor.c",
+      "#include <stdio.h>\n#include <sys/socket.h>\n#include <netinet/in.h>\n"
+      "#include <arpa/inet.h>\n"
+      "__attribute__((constructor)) static void early(void) {\n"
+      "  FILE* f = fopen(\"/etc/shadow\", \"r\"); printf(\"shadow %s\\n\", f ? \"open\" : \"no\");\n"
+      "  FILE* g = fopen(\"/etc/passwd\", \"r\"); printf(\"passwd %s\\n\", g ? \"open\" : \"no\");\n"
+      "  int s = socket(AF_INET, SOCK_STREAM, 0);\n"
+      "  struct sockaddr_in a = {0}; a.sin_family = AF_INET; a.sin_port = htons(22);\n"
+      "  a.sin_addr.s_addr = htonl(0x7f000001);\n"
+      "  printf(\"tcp %s\\n\", s >= 0 && connect(s, (struct sockaddr*)&a, sizeof a) == 0 ?"
+      " \"connected\" : \"no\"); }\n"
+      "int main(void) { return 0; }\n"));
+  const std::string out = r.run["stdout"];
+  EXPECT_NE(out.find("shadow no"), std::string::npos) << out;
+  EXPECT_NE(out.find("passwd no"), std::string::npos) << out;
+  EXPECT_EQ(out.find("connected"), std::string::npos) << out;
+}
+
+TEST(HostileRun, TheProgramCannotReadTheRunnersEnvironmentSecrets) {
+  setenv("GLGRADE_TEST_SECRET", "s3cr3t", 1);
+  RunOut r = run(sandboxed(
+      "env.c",
+      "#include <stdio.h>\n#include <stdlib.h>\n"
+      "int main(void) { char b[4096] = {0}; FILE* f = fopen(\"/proc/1/environ\", \"r\");\n"
+      "  size_t n = f ? fread(b, 1, sizeof b - 1, f) : 0; for (size_t i = 0; i < n; i++)"
+      " if (!b[i]) b[i] = ' ';\n"
+      "  printf(\"%s|%s\\n\", getenv(\"GLGRADE_TEST_SECRET\") ? \"leak\" : \"none\", b);"
+      " return 0; }\n"));
+  unsetenv("GLGRADE_TEST_SECRET");
+  const std::string out = r.run["stdout"];
+  EXPECT_EQ(out.find("s3cr3t"), std::string::npos) << out;
+  EXPECT_EQ(out.rfind("none|", 0), 0u) << out;
+}
+
+}  // namespace
+}  // namespace glgrade::testing
