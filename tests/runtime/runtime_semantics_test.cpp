@@ -204,7 +204,7 @@ TEST(RuntimeTest, DepthTestingWorksOnlyWithADepthBufferRequested) {
 TEST(RuntimeTest, FramesCapturedBeforeACrashAreKept) {
   Program p;
   p.files["crash.c"] = aux_program(
-      "void CALLBACK boom(void) { *(volatile int*)0 = 1; }\n",
+      "void CALLBACK boom(void) { printf(\"boom\\n\"); *(volatile int*)0 = 1; }\n",
       "glClearColor(0,1,0,1); glClear(GL_COLOR_BUFFER_BIT); glFlush();",
       "auxKeyFunc(AUX_c, boom);");
   p.script = json::parse(R"({"steps": [{"capture": "before"}, {"key": "c"}, {"capture": "after"}]})");
@@ -214,6 +214,7 @@ TEST(RuntimeTest, FramesCapturedBeforeACrashAreKept) {
   EXPECT_EQ(r.run["verdict"], "runtime_error");
   ASSERT_EQ(r.run["captures"].size(), 1u);
   EXPECT_EQ(r.frames.at("before").at(5, 5), kGreen);
+  EXPECT_EQ(r.run["stdout"], "boom\n");  // printed output survives the crash
 }
 
 TEST(RuntimeTest, AnExitStatusOfTheProgramIsReported) {

@@ -71,6 +71,9 @@ void finish_run(int exit_code) {
 }  // namespace glgrade::rt
 
 int main(int argc, char** argv) {
+  // Line-buffered before anything can print (constructors run at dlopen): what the program
+  // printed survives a crash, as it would on a console.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   std::string script_path, program = "program";
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--script")) script_path = argv[i + 1];
@@ -100,7 +103,6 @@ int main(int argc, char** argv) {
     return 1;
   }
   on_exit(on_exit_hook, nullptr);
-  std::setvbuf(stdout, nullptr, _IOLBF, 0);
 
   static char arg0[256];
   std::snprintf(arg0, sizeof arg0, "%s", program.c_str());
