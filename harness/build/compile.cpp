@@ -46,7 +46,7 @@ std::vector<std::string> command(const Request& r, const Toolchain& t) {
     cmd.push_back(is_cxx(s) ? "-xc++" : "-xc");
     cmd.push_back(s);
   }
-  cmd.insert(cmd.end(), {"-xnone", "-shared", "-fuse-ld=gold",
+  cmd.insert(cmd.end(), {"-xnone", "-shared",
                          "-Wl,@" + t.runtime_dir + "/wrap.rsp", "-Wl,--no-undefined",
                          "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm", "-o", r.output});
   return cmd;

@@ -23,7 +23,14 @@ namespace {
 
 bool g_end_sent = false;
 
-void on_exit_hook(int, void*) { rt::send_end(); }
+// Registered before the student's code is loaded, so it runs after the program's own atexit
+// handlers; it then leaves at once: Mesa's and LLVM's teardown would cost tens of milliseconds
+// per run and show nothing.
+void on_exit_hook(int status, void*) {
+  rt::send_end();
+  std::fflush(nullptr);
+  _exit(status);
+}
 
 std::string read_control_line() {
   std::string line;
