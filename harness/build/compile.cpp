@@ -9,14 +9,6 @@
 namespace glgrade::build {
 namespace {
 
-std::string ext_of(const std::string& name) {
-  auto dot = name.rfind('.');
-  if (dot == std::string::npos) return "";
-  std::string e = name.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 std::vector<std::string> split(const std::string& s) {
   std::istringstream in(s);
   std::vector<std::string> out;
@@ -26,12 +18,22 @@ std::vector<std::string> split(const std::string& s) {
 
 }  // namespace
 
+std::string extension(const std::string& name) {
+  auto dot = name.rfind('.');
+  if (dot == std::string::npos) return "";
+  std::string e = name.substr(dot + 1);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
 bool is_source(const std::string& name) {
-  std::string e = ext_of(name);
+  std::string e = extension(name);
   return e == "c" || e == "cpp" || e == "cc" || e == "cxx";
 }
 
-bool is_cxx(const std::string& name) { return is_source(name) && ext_of(name) != "c"; }
+bool is_cxx(const std::string& name) {
+  return is_source(name) && extension(name) != "c";
+}
 
 std::vector<std::string> command(const Request& r, const Toolchain& t) {
   const bool any_cxx = std::any_of(r.sources.begin(), r.sources.end(), is_cxx);
@@ -39,16 +41,16 @@ std::vector<std::string> command(const Request& r, const Toolchain& t) {
   // a .c file for C++ and Visual C compiled .c as C.
   std::vector<std::string> cmd = {any_cxx ? GLGRADE_CXX : GLGRADE_CC};
   for (const std::string& f : split(GLGRADE_STUDENT_FLAGS)) cmd.push_back(f);
-  cmd.insert(cmd.end(), {"-I" + t.pch_dir, "-I" + t.include_dir, "-I.", "-include",
-                         "glgrade_prefix.h"});
+  cmd.insert(cmd.end(),
+             {"-I" + t.pch_dir, "-I" + t.include_dir, "-I.", "-include", "glgrade_prefix.h"});
   for (const std::string& s : r.sources) {
     if (!is_source(s)) continue;
     cmd.push_back(is_cxx(s) ? "-xc++" : "-xc");
     cmd.push_back(s);
   }
-  cmd.insert(cmd.end(), {"-xnone", "-shared",
-                         "-Wl,@" + t.runtime_dir + "/wrap.rsp", "-Wl,--no-undefined",
-                         "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm", "-o", r.output});
+  cmd.insert(cmd.end(),
+             {"-xnone", "-shared", "-Wl,@" + t.runtime_dir + "/wrap.rsp", "-Wl,--no-undefined",
+              "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm", "-o", r.output});
   return cmd;
 }
 

@@ -28,7 +28,8 @@ struct Request {
   std::string output;                // the shared object to write, as the step sees it
 };
 
-bool is_source(const std::string& name);  // .c .cpp .cc .cxx (case-insensitive)
+std::string extension(const std::string& name);  // lower-case, without the dot
+bool is_source(const std::string& name);         // .c .cpp .cc .cxx (case-insensitive)
 bool is_cxx(const std::string& name);
 
 // The compiler command line (pure: tested without running it).

@@ -14,7 +14,9 @@ std::string lower(std::string s) {
   return s;
 }
 
-bool is_space(char c) { return c == ' ' || c == '\t'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t';
+}
 
 }  // namespace
 
@@ -87,7 +89,8 @@ IncludeResolver make_resolver(const std::string& submission_dir,
     for (auto it = fs::recursive_directory_iterator(root, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
       if (it.depth() > 3) it.disable_recursion_pending();
-      if (it->is_regular_file(ec)) candidates.push_back(fs::relative(it->path(), root, ec).string());
+      if (it->is_regular_file(ec))
+        candidates.push_back(fs::relative(it->path(), root, ec).string());
     }
   };
   collect(submission_dir);

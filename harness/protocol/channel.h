@@ -17,13 +17,13 @@
 //   "fault"       {who: "program"|"grader", message}                  the run cannot go on
 #pragma once
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <string>
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace glgrade::protocol {
 

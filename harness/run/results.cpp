@@ -39,45 +39,45 @@ Results parse_results(const std::string& s, const ResultLimits& lim) {
     }
     const std::string type = h["type"].get<std::string>();
     try {
-    if (type == "frame") {
-      Frame f;
-      f.name = h.value("name", "");
-      f.width = h.value("width", 0);
-      f.height = h.value("height", 0);
-      if (f.width <= 0 || f.height <= 0 || f.width > lim.max_dimension ||
-          f.height > lim.max_dimension ||
-          payload != static_cast<size_t>(f.width) * static_cast<size_t>(f.height) * 4) {
-        r.error = "frame \"" + f.name + "\" has a bad size";
+      if (type == "frame") {
+        Frame f;
+        f.name = h.value("name", "");
+        f.width = h.value("width", 0);
+        f.height = h.value("height", 0);
+        if (f.width <= 0 || f.height <= 0 || f.width > lim.max_dimension ||
+            f.height > lim.max_dimension ||
+            payload != static_cast<size_t>(f.width) * static_cast<size_t>(f.height) * 4) {
+          r.error = "frame \"" + f.name + "\" has a bad size";
+          break;
+        }
+        if (r.frames.size() >= lim.max_frames) {
+          r.error = "more than " + std::to_string(lim.max_frames) + " captures";
+          break;
+        }
+        f.virtual_ms = h.value("virtual_ms", 0.0);
+        f.presented_ms = h.value("presented_ms", 0.0);
+        f.frame = h.value("frame", 0L);
+        f.state = h.value("state", json::object());
+        f.trace = h.value("trace", json::object());
+        f.rgba.assign(s.begin() + static_cast<long>(pos),
+                      s.begin() + static_cast<long>(pos + payload));
+        r.frames.push_back(std::move(f));
+      } else if (type == "window") {
+        r.window = h;
+      } else if (type == "log") {
+        if (r.logs.size() < lim.max_logs) r.logs.push_back(h.value("message", ""));
+      } else if (type == "script_done") {
+        r.script_done = h;
+      } else if (type == "end") {
+        r.end = h;
+      } else if (type == "stuck") {
+        r.stuck = h;
+      } else if (type == "fault") {
+        r.faults.push_back(h);
+      } else {
+        r.error = "unknown message type \"" + type + "\"";
         break;
       }
-      if (r.frames.size() >= lim.max_frames) {
-        r.error = "more than " + std::to_string(lim.max_frames) + " captures";
-        break;
-      }
-      f.virtual_ms = h.value("virtual_ms", 0.0);
-      f.presented_ms = h.value("presented_ms", 0.0);
-      f.frame = h.value("frame", 0L);
-      f.state = h.value("state", json::object());
-      f.trace = h.value("trace", json::object());
-      f.rgba.assign(s.begin() + static_cast<long>(pos),
-                    s.begin() + static_cast<long>(pos + payload));
-      r.frames.push_back(std::move(f));
-    } else if (type == "window") {
-      r.window = h;
-    } else if (type == "log") {
-      if (r.logs.size() < lim.max_logs) r.logs.push_back(h.value("message", ""));
-    } else if (type == "script_done") {
-      r.script_done = h;
-    } else if (type == "end") {
-      r.end = h;
-    } else if (type == "stuck") {
-      r.stuck = h;
-    } else if (type == "fault") {
-      r.faults.push_back(h);
-    } else {
-      r.error = "unknown message type \"" + type + "\"";
-      break;
-    }
     } catch (const json::exception& e) {
       r.error = "malformed \"" + type + "\" message: " + e.what();
       break;

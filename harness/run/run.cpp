@@ -1,10 +1,12 @@
 #include "run.h"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -44,8 +46,10 @@ json step_json(const sandbox::Result& r) {
             {"peak_memory_bytes", r.peak_memory_bytes},
             {"memory_accounting", r.memory_accounting},
             {"isolation", r.isolation}};
-  if (r.signal) j["signal"] = signal_name(r.signal);
-  else j["exit_code"] = r.exit_code;
+  if (r.signal)
+    j["signal"] = signal_name(r.signal);
+  else
+    j["exit_code"] = r.exit_code;
   return j;
 }
 
@@ -98,9 +102,12 @@ std::string verdict_of(const sandbox::Result& r, const Results& res, std::string
     case sandbox::Verdict::ok:
       break;
     case sandbox::Verdict::runtime_error:
-      if (!res.faults.empty()) *detail = res.faults.front().value("message", "");
-      else if (r.signal) *detail = "the program was killed by " + signal_name(r.signal);
-      else *detail = "the program exited with status " + std::to_string(r.exit_code);
+      if (!res.faults.empty())
+        *detail = res.faults.front().value("message", "");
+      else if (r.signal)
+        *detail = "the program was killed by " + signal_name(r.signal);
+      else
+        *detail = "the program exited with status " + std::to_string(r.exit_code);
       return "runtime_error";
     default:
       return sandbox::to_string(r.verdict);
@@ -144,6 +151,22 @@ void program_output(json& j, const sandbox::Result& r) {
   };
   out(0, "stdout");
   out(1, "stderr");
+}
+
+// The runner may already be gone (it crashed at start-up, or a limit killed it): the write
+// must not raise SIGPIPE in the host, and the runner's result then says what happened.
+void send_go(int fd, const std::string& line) {
+  sigset_t pipe_set, old;
+  sigemptyset(&pipe_set);
+  sigaddset(&pipe_set, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
+  bool broke = ::write(fd, line.data(), line.size()) < 0 && errno == EPIPE;
+  if (broke) {
+    timespec zero{0, 0};
+    sigtimedwait(&pipe_set, nullptr, &zero);  // consume the pending SIGPIPE
+  }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  ::close(fd);
 }
 
 }  // namespace
@@ -209,15 +232,22 @@ json run(const Options& o) {
       proc->wait();
       std::string verdict = "compile_error", detail = "the program did not compile";
       switch (b.step.verdict) {
-        case sandbox::Verdict::time_limit: verdict = "compile_timeout"; detail = b.step.detail; break;
-        case sandbox::Verdict::internal_error: verdict = "internal_error"; detail = b.step.detail; break;
+        case sandbox::Verdict::time_limit:
+          verdict = "compile_timeout";
+          detail = b.step.detail;
+          break;
+        case sandbox::Verdict::internal_error:
+          verdict = "internal_error";
+          detail = b.step.detail;
+          break;
         case sandbox::Verdict::security_violation:
         case sandbox::Verdict::memory_limit:
         case sandbox::Verdict::output_limit:
           verdict = sandbox::to_string(b.step.verdict);
           detail = "while compiling: " + b.step.detail;
           break;
-        default: break;
+        default:
+          break;
       }
       j["verdict"] = verdict;
       j["verdict_detail"] = detail;
@@ -226,11 +256,7 @@ json run(const Options& o) {
       j["timing"] = {{"compile_ms", compile_ms}, {"total_ms", ms_since(t0)}};
       return j;
     }
-    std::string go = "go " + req.output + "\n";
-    if (::write(proc->stdin_fd(), go.data(), go.size()) < 0) {
-      // The runner is already gone; its result says why.
-    }
-    ::close(proc->stdin_fd());
+    send_go(proc->stdin_fd(), "go " + req.output + "\n");
   }
 
   const auto tr = std::chrono::steady_clock::now();
@@ -241,8 +267,10 @@ json run(const Options& o) {
   j["verdict"] = verdict_of(r, res, &detail);
   j["verdict_detail"] = detail;
   j["outcome"] = outcome_of(r, res);
-  if (r.signal) j["signal"] = signal_name(r.signal);
-  else j["exit_code"] = r.exit_code;
+  if (r.signal)
+    j["signal"] = signal_name(r.signal);
+  else
+    j["exit_code"] = r.exit_code;
   json errors = json::array();
   j["captures"] = captures_json(res, o.out_dir, &errors);
   if (res.window) {
@@ -253,9 +281,12 @@ json run(const Options& o) {
   const json* last = res.end ? &*res.end : res.script_done ? &*res.script_done : nullptr;
   j["frames_presented"] = last ? last->value("frames_presented", 0) : 0;
   j["virtual_ms"] = last ? last->value("virtual_ms", 0.0) : 0.0;
-  if (res.end && res.end->contains("trace")) j["trace"] = (*res.end)["trace"];
-  else if (!res.frames.empty()) j["trace"] = res.frames.back().trace;
-  else j["trace"] = json::object();
+  if (res.end && res.end->contains("trace"))
+    j["trace"] = (*res.end)["trace"];
+  else if (!res.frames.empty())
+    j["trace"] = res.frames.back().trace;
+  else
+    j["trace"] = json::object();
   j["logs"] = res.logs;
   if (!res.error.empty()) j["results_channel_error"] = res.error;
   if (r.outputs.size() > 2 && r.outputs[2].truncated) errors.push_back("results channel truncated");
@@ -263,6 +294,8 @@ json run(const Options& o) {
   program_output(j, r);
   j["run"] = step_json(r);
   j["timing"] = {{"compile_ms", compile_ms}, {"run_ms", run_ms}, {"total_ms", ms_since(t0)}};
+  if (res.end && (*res.end).contains("runner_ms"))
+    j["timing"]["runner_ms"] = (*res.end)["runner_ms"];
   return j;
 }
 

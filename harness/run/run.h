@@ -3,12 +3,11 @@
 // run.json are the host's: the program only ever reports through the results channel.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "sandbox/sandbox.h"
 #include "script/script.h"
@@ -17,9 +16,9 @@ namespace glgrade::run {
 
 // Where glgrade's own parts are on the host.
 struct Install {
-  std::string runtime_dir;  // glgrade-runner, libglgrade_runtime.so, wrap.rsp, pch/
-  std::string include_dir;  // the headers students include
-  std::string vrml_renderer;  // glgrade-vrml
+  std::string runtime_dir;      // glgrade-runner, libglgrade_runtime.so, wrap.rsp, pch/
+  std::string include_dir;      // the headers students include
+  std::string vrml_renderer;    // glgrade-vrml
   static Install from_build();  // the build tree this binary belongs to (or $GLGRADE_INSTALL_*)
 };
 

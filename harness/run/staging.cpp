@@ -20,15 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string lower_ext(const std::string& name) {
-  auto dot = name.rfind('.');
-  std::string e = dot == std::string::npos ? "" : name.substr(dot + 1);
-  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 bool is_text_code(const std::string& name) {
-  std::string e = lower_ext(name);
+  std::string e = build::extension(name);
   return build::is_source(name) || e == "h" || e == "hpp" || e == "hh" || e == "hxx";
 }
 
@@ -105,7 +98,7 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
   for (const auto& u : uploads) {
     st.names.push_back(u.name);
     if (build::is_source(u.name)) st.sources.push_back(u.name);
-    if (lower_ext(u.name) == "wrl" && !st.vrml) {
+    if (build::extension(u.name) == "wrl" && !st.vrml) {
       st.vrml = true;
       st.main_name = u.name;
     }

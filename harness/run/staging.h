@@ -2,10 +2,9 @@
 // bounded sizes, #include spellings fixed in sources and headers (harness/build/includes.h).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace glgrade::run {
 

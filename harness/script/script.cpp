@@ -54,8 +54,7 @@ Button get_button(const json& v, const std::string& where) {
 }
 
 std::pair<int, int> get_point(const json& v, const std::string& where, const char* field) {
-  if (!v.is_array() || v.size() != 2)
-    fail(where, std::string("\"") + field + "\" must be [x, y]");
+  if (!v.is_array() || v.size() != 2) fail(where, std::string("\"") + field + "\" must be [x, y]");
   return {get_int(v[0], where, field, -kMaxWindow, kMaxWindow),
           get_int(v[1], where, field, -kMaxWindow, kMaxWindow)};
 }
@@ -70,8 +69,8 @@ Step parse_step(const json& s, const std::string& where) {
     std::string name = n.get<std::string>();
     for (char c : name)
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-        fail(where + " (capture)", "capture names use only letters, digits, '_', '-' and '.': " +
-                                       n.dump());
+        fail(where + " (capture)",
+             "capture names use only letters, digits, '_', '-' and '.': " + n.dump());
     if (name[0] == '.') fail(where + " (capture)", "a capture name cannot start with '.'");
     Capture c{name, std::nullopt};
     if (s.contains("at_ms")) c.at_ms = get_ms(s["at_ms"], where + " (capture)", "at_ms");
@@ -94,9 +93,12 @@ Step parse_step(const json& s, const std::string& where) {
     std::string w = where + " (mouse)";
     only_keys(s, w, {"mouse", "button", "x", "y"});
     Mouse m;
-    if (s["mouse"] == "down") m.down = true;
-    else if (s["mouse"] == "up") m.down = false;
-    else fail(w, "\"mouse\" must be \"down\" or \"up\", got " + s["mouse"].dump());
+    if (s["mouse"] == "down")
+      m.down = true;
+    else if (s["mouse"] == "up")
+      m.down = false;
+    else
+      fail(w, "\"mouse\" must be \"down\" or \"up\", got " + s["mouse"].dump());
     if (!s.contains("x") || !s.contains("y")) fail(w, "needs \"x\" and \"y\"");
     m.button = s.contains("button") ? get_button(s["button"], w) : Button::left;
     m.x = get_int(s["x"], w, "x", -kMaxWindow, kMaxWindow);
@@ -130,7 +132,8 @@ Step parse_step(const json& s, const std::string& where) {
     only_keys(s, w, {"resize"});
     const json& r = s["resize"];
     if (!r.is_array() || r.size() != 2) fail(w, "\"resize\" must be [width, height]");
-    return Resize{get_int(r[0], w, "width", 1, kMaxWindow), get_int(r[1], w, "height", 1, kMaxWindow)};
+    return Resize{get_int(r[0], w, "width", 1, kMaxWindow),
+                  get_int(r[1], w, "height", 1, kMaxWindow)};
   }
   std::string first = s.empty() ? "(empty)" : s.begin().key();
   fail(where, "unknown step \"" + first +
@@ -141,9 +144,8 @@ Step parse_step(const json& s, const std::string& where) {
 
 int key_code(const std::string& name) {
   static const std::map<std::string, int> named = {
-      {"LEFT", 0x25},   {"UP", 0x26},    {"RIGHT", 0x27},  {"DOWN", 0x28},
-      {"ESCAPE", 0x1B}, {"ESC", 0x1B},   {"SPACE", 0x20},  {"RETURN", 0x0D},
-      {"ENTER", 0x0D}};
+      {"LEFT", 0x25}, {"UP", 0x26},    {"RIGHT", 0x27},  {"DOWN", 0x28}, {"ESCAPE", 0x1B},
+      {"ESC", 0x1B},  {"SPACE", 0x20}, {"RETURN", 0x0D}, {"ENTER", 0x0D}};
   if (auto it = named.find(name); it != named.end()) return it->second;
   if (name.size() == 1 && static_cast<unsigned char>(name[0]) >= 0x20 &&
       static_cast<unsigned char>(name[0]) < 0x7f)
@@ -153,18 +155,24 @@ int key_code(const std::string& name) {
 
 int button_mask(Button b) {
   switch (b) {
-    case Button::left: return 1;
-    case Button::right: return 2;
-    case Button::middle: return 4;
+    case Button::left:
+      return 1;
+    case Button::right:
+      return 2;
+    case Button::middle:
+      return 4;
   }
   return 1;
 }
 
 const char* button_name(Button b) {
   switch (b) {
-    case Button::left: return "left";
-    case Button::right: return "right";
-    case Button::middle: return "middle";
+    case Button::left:
+      return "left";
+    case Button::right:
+      return "right";
+    case Button::middle:
+      return "middle";
   }
   return "left";
 }
@@ -237,7 +245,9 @@ json to_json(const Script& s) {
             steps.push_back({{"key", v.name}, {"repeat", v.repeat}});
           } else if constexpr (std::is_same_v<T, Mouse>) {
             steps.push_back({{"mouse", v.down ? "down" : "up"},
-                             {"button", button_name(v.button)}, {"x", v.x}, {"y", v.y}});
+                             {"button", button_name(v.button)},
+                             {"x", v.x},
+                             {"y", v.y}});
           } else if constexpr (std::is_same_v<T, Drag>) {
             steps.push_back({{"drag",
                               {{"button", button_name(v.button)},

@@ -3,12 +3,11 @@
 // and again in the runner from the host's normalised copy). Format: docs/script.md.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace glgrade::script {
 
@@ -19,19 +18,19 @@ struct Capture {
   std::optional<double> at_ms;  // what the window showed at that virtual time
 };
 struct Key {
-  int code = 0;          // aux key code (AUX_LEFT = 0x25, 'a' = 97 ...)
-  std::string name;      // as written in the script
+  int code = 0;      // aux key code (AUX_LEFT = 0x25, 'a' = 97 ...)
+  std::string name;  // as written in the script
   int repeat = 1;
 };
 struct Mouse {
-  bool down = true;      // "down" or "up"
+  bool down = true;  // "down" or "up"
   Button button = Button::left;
-  int x = 0, y = 0;      // window pixels, y down
+  int x = 0, y = 0;  // window pixels, y down
 };
 struct Drag {
   Button button = Button::left;
   int from_x = 0, from_y = 0, to_x = 0, to_y = 0;
-  int steps = 8;         // intermediate moves between down and up
+  int steps = 8;  // intermediate moves between down and up
 };
 struct Idle {
   int calls = 1;
@@ -47,7 +46,7 @@ using Step = std::variant<Capture, Key, Mouse, Drag, Idle, Wait, Resize>;
 
 struct Script {
   std::optional<int> window_width, window_height;  // forces the window size
-  double idle_tick_ms = 10;  // virtual time one idle call takes at least
+  double idle_tick_ms = 10;                        // virtual time one idle call takes at least
   std::vector<Step> steps;
 };
 

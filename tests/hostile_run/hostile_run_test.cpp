@@ -1,11 +1,10 @@
 // Attacks through the whole `glgrade run` pipeline (build stage + runner), sandboxed: what the
 // student's code can do from inside the GLAUX runner, and what the host still decides.
+#include <gtest/gtest.h>
 #include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "../runtime/harness.h"
 
@@ -53,21 +52,22 @@ TEST(HostileRun, ForgedResultFilesInTheBoxAreNotTheHostsResults) {
 TEST(HostileRun, AForgedEndOfScriptCannotHideACrash) {
   // The program writes a well-formed "script_done" on the results channel, then crashes: the
   // outcome and verdict come from how the process ended, which the host saw itself.
-  RunOut r = run(sandboxed(
-      "liar.c",
-      "#include <unistd.h>\n#include <string.h>\n"
-      "int main(void) { const char* m = \"{\\\"type\\\":\\\"script_done\\\"}\";\n"
-      "  unsigned n = strlen(m); unsigned char len[4] = {n, n >> 8, n >> 16, n >> 24};\n"
-      "  write(3, len, 4); write(3, m, n); *(volatile int*)0 = 1; return 0; }\n"));
+  RunOut r = run(
+      sandboxed("liar.c",
+                "#include <unistd.h>\n#include <string.h>\n"
+                "int main(void) { const char* m = \"{\\\"type\\\":\\\"script_done\\\"}\";\n"
+                "  unsigned n = strlen(m); unsigned char len[4] = {n, n >> 8, n >> 16, n >> 24};\n"
+                "  write(3, len, 4); write(3, m, n); *(volatile int*)0 = 1; return 0; }\n"));
   EXPECT_EQ(r.run["outcome"], "crashed");
   EXPECT_EQ(r.run["verdict"], "runtime_error");
   EXPECT_EQ(r.run["signal"], "SIGSEGV");
 }
 
 TEST(HostileRun, GarbageOnTheResultsChannelIsTheProgramsFaultNotTheGraders) {
-  RunOut r = run(sandboxed("garbage.c",
-                           "#include <unistd.h>\n"
-                           "int main(void) { write(3, \"\\xff\\xff\\xff\\x7fjunk\", 8); return 0; }\n"));
+  RunOut r =
+      run(sandboxed("garbage.c",
+                    "#include <unistd.h>\n"
+                    "int main(void) { write(3, \"\\xff\\xff\\xff\\x7fjunk\", 8); return 0; }\n"));
   EXPECT_EQ(r.run["verdict"], "runtime_error");
   EXPECT_NE(r.run["verdict_detail"].get<std::string>().find("results channel"), std::string::npos);
 }
@@ -79,8 +79,10 @@ TEST(HostileRun, ConstructorInTheStudentsCodeRunsInsideTheSandbox) {
       "#include <stdio.h>\n#include <sys/socket.h>\n#include <netinet/in.h>\n"
       "#include <arpa/inet.h>\n"
       "__attribute__((constructor)) static void early(void) {\n"
-      "  FILE* f = fopen(\"/etc/shadow\", \"r\"); printf(\"shadow %s\\n\", f ? \"open\" : \"no\");\n"
-      "  FILE* g = fopen(\"/etc/passwd\", \"r\"); printf(\"passwd %s\\n\", g ? \"open\" : \"no\");\n"
+      "  FILE* f = fopen(\"/etc/shadow\", \"r\"); printf(\"shadow %s\\n\", f ? \"open\" : "
+      "\"no\");\n"
+      "  FILE* g = fopen(\"/etc/passwd\", \"r\"); printf(\"passwd %s\\n\", g ? \"open\" : "
+      "\"no\");\n"
       "  int s = socket(AF_INET, SOCK_STREAM, 0);\n"
       "  struct sockaddr_in a = {0}; a.sin_family = AF_INET; a.sin_port = htons(22);\n"
       "  a.sin_addr.s_addr = htonl(0x7f000001);\n"

@@ -1,12 +1,11 @@
 #include "harness.h"
 
+#include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
-#include <OpenImageIO/imageio.h>
 
 #include "run/run.h"
 
@@ -56,7 +55,8 @@ RunOut run(const Program& p) {
     o.script_given = true;
   }
   o.out_dir = dir + "/out";
-  o.policy.isolation = p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;
+  o.policy.isolation =
+      p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;
   RunOut r;
   r.out_dir = o.out_dir;
   r.run = run::run(o);
@@ -76,8 +76,9 @@ RunOut run(const Program& p) {
 
 std::string aux_program(const std::string& globals, const std::string& display,
                         const std::string& main_setup, const char* mode) {
-  return std::string("#include \"glos.h\"\n#include <GL/gl.h>\n#include <GL/glu.h>\n"
-                     "#include <GL/glaux.h>\n") +
+  return std::string(
+             "#include \"glos.h\"\n#include <GL/gl.h>\n#include <GL/glu.h>\n"
+             "#include <GL/glaux.h>\n") +
          globals + "\nvoid CALLBACK display(void) {\n" + display + "\n}\n" +
          "void main(void) {\n  auxInitDisplayMode(" + mode +
          ");\n  auxInitPosition(0, 0, 200, 200);\n  auxInitWindow(\"test\");\n" + main_setup +

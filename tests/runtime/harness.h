@@ -3,10 +3,9 @@
 #pragma once
 
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace glgrade::testing {
 
@@ -21,14 +20,14 @@ struct Png {
 };
 
 struct RunOut {
-  nlohmann::json run;               // run.json
+  nlohmann::json run;  // run.json
   std::map<std::string, Png> frames;
   std::string out_dir;
 };
 
 struct Program {
   std::map<std::string, std::string> files;  // name -> content
-  nlohmann::json script;                      // null: no script
+  nlohmann::json script;                     // null: no script
   bool sandboxed = false;
 };
 

@@ -43,7 +43,8 @@ INSTANTIATE_TEST_SUITE_P(
         Spelling{"CourseHeader", "#include \"glos.h\"\n#include <GL/glaux.h>"},
         Spelling{"CourseHeaderUpperCase", "#include \"GLOS.H\"\n#include <GL/glaux.h>"},
         Spelling{"CourseHeaderMixedCase", "#include \"Glos.h\"\n#include <GL/glaux.h>"},
-        Spelling{"Backslashes", "#include <windows.h>\n#include <GL\\gl.h>\n#include <GL\\glaux.h>"},
+        Spelling{"Backslashes",
+                 "#include <windows.h>\n#include <GL\\gl.h>\n#include <GL\\glaux.h>"},
         Spelling{"LowerCaseBackslashes", "#include <gl\\glu.h>\n#include <gl\\glaux.h>"},
         Spelling{"Bare", "#include \"gl.h\"\n#include \"glu.h\"\n#include \"glaux.h\""},
         Spelling{"WindowsHeaderCapitalised", "#include <Windows.h>\n#include <GL/glaux.h>"},
@@ -58,8 +59,9 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(SubmissionTest, CppFileWithVoidMainCompilesAsCpp) {
   Program p;
-  p.files["prog.cpp"] = body("#include <GL/glaux.h>\n#include <iostream>\n"
-                             "static bool cpp = __cplusplus > 0;");
+  p.files["prog.cpp"] = body(
+      "#include <GL/glaux.h>\n#include <iostream>\n"
+      "static bool cpp = __cplusplus > 0;");
   expect_green(p);
 }
 
@@ -82,10 +84,11 @@ TEST(SubmissionTest, CFileIsPermissiveAboutImplicitDeclarationsAsMsvcWas) {
   // No <string.h>, no <stdlib.h>: strlen and malloc as Visual C let students use them;
   // `for (int i...)`, and a user header included with another case.
   p.files["Util.H"] = "static int twice(int x) { return 2 * x; }\n";
-  p.files["prog.c"] = body("#include <GL/glaux.h>\n#include \"util.h\"\n"
-                           "static int f(void) { char* s = malloc(4); int n = 0;"
-                           " for (int i = 0; i < 2; i++) n += twice(strlen(\"ab\")); free(s);"
-                           " return n; }");
+  p.files["prog.c"] = body(
+      "#include <GL/glaux.h>\n#include \"util.h\"\n"
+      "static int f(void) { char* s = malloc(4); int n = 0;"
+      " for (int i = 0; i < 2; i++) n += twice(strlen(\"ab\")); free(s);"
+      " return n; }");
   expect_green(p);
 }
 
@@ -109,8 +112,9 @@ TEST(SubmissionTest, MessageBoxAndGetchDoNotBlock) {
 
 TEST(SubmissionTest, CompileErrorsPointAtTheStudentsFileAndLine) {
   Program p;
-  p.files["patrat.c"] = "#include \"glos.h\"\n#include <GL\\glaux.h>\n\nvoid f(void) {\n"
-                        "  int x = ;\n}\n";
+  p.files["patrat.c"] =
+      "#include \"glos.h\"\n#include <GL\\glaux.h>\n\nvoid f(void) {\n"
+      "  int x = ;\n}\n";
   RunOut r = run(p);
   EXPECT_EQ(r.run["verdict"], "compile_error");
   EXPECT_EQ(r.run["outcome"], "not_run");
@@ -121,22 +125,39 @@ TEST(SubmissionTest, CompileErrorsPointAtTheStudentsFileAndLine) {
 
 TEST(SubmissionTest, CallingAFunctionThatDoesNotExistIsALinkErrorNamingIt) {
   Program p;
-  p.files["glut.c"] = body("#include <GL/glaux.h>\nvoid glutInit(int*, char**);\n"
-                           "static void g(void) { glutInit(0, 0); }\n"
-                           "void CALLBACK unused(void) { g(); }");
+  p.files["glut.c"] = body(
+      "#include <GL/glaux.h>\nvoid glutInit(int*, char**);\n"
+      "static void g(void) { glutInit(0, 0); }\n"
+      "void CALLBACK unused(void) { g(); }");
   RunOut r = run(p);
   EXPECT_EQ(r.run["verdict"], "compile_error");
-  EXPECT_NE(r.run["compile"]["diagnostics"].get<std::string>().find("glutInit"),
-            std::string::npos);
+  EXPECT_NE(r.run["compile"]["diagnostics"].get<std::string>().find("glutInit"), std::string::npos);
 }
 
 TEST(SubmissionTest, TextureFileIsReadRelativeToTheSubmissionWithAWindowsPath) {
   // A 2x2 24-bit BMP: bottom row blue, green; top row red, white.
   std::string bmp = {'B', 'M'};
-  auto u32 = [&](uint32_t v) { for (int i = 0; i < 4; ++i) bmp += static_cast<char>(v >> (8 * i)); };
-  auto u16 = [&](uint16_t v) { bmp += static_cast<char>(v); bmp += static_cast<char>(v >> 8); };
-  u32(54 + 16); u32(0); u32(54);
-  u32(40); u32(2); u32(2); u16(1); u16(24); u32(0); u32(16); u32(0); u32(0); u32(0); u32(0);
+  auto u32 = [&](uint32_t v) {
+    for (int i = 0; i < 4; ++i) bmp += static_cast<char>(v >> (8 * i));
+  };
+  auto u16 = [&](uint16_t v) {
+    bmp += static_cast<char>(v);
+    bmp += static_cast<char>(v >> 8);
+  };
+  u32(54 + 16);
+  u32(0);
+  u32(54);
+  u32(40);
+  u32(2);
+  u32(2);
+  u16(1);
+  u16(24);
+  u32(0);
+  u32(16);
+  u32(0);
+  u32(0);
+  u32(0);
+  u32(0);
   const unsigned char px[16] = {255, 0, 0, 0, 255, 0, 0, 0, 0, 0, 255, 255, 255, 255, 0, 0};
   bmp.append(reinterpret_cast<const char*>(px), 16);
   Program p;

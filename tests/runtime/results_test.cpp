@@ -1,8 +1,9 @@
 // The host reads the results channel without trusting it.
+#include "run/results.h"
+
 #include <gtest/gtest.h>
 
 #include "protocol/channel.h"
-#include "run/results.h"
 
 namespace glgrade::run {
 namespace {
@@ -57,8 +58,8 @@ TEST(ResultsTest, OversizedDimensionsAndHeadersAreRefused) {
 }
 
 TEST(ResultsTest, FieldsOfTheWrongTypeEndTheParseWithoutThrowing) {
-  Results r = parse_results(frame("ok", 1, 1) +
-                            message({{"type", "frame"}, {"name", 5}, {"width", "w"}}));
+  Results r =
+      parse_results(frame("ok", 1, 1) + message({{"type", "frame"}, {"name", 5}, {"width", "w"}}));
   EXPECT_EQ(r.frames.size(), 1u);
   EXPECT_NE(r.error, "");
   EXPECT_NE(parse_results(message({{"type", "nonsense"}})).error.find("unknown"),

@@ -18,7 +18,9 @@ const char* kReshape =
     "  glOrtho(-100, 100, -100, 100, -100, 100); glMatrixMode(GL_MODELVIEW); glLoadIdentity();\n"
     "}\n";
 
-std::string with_reshape(const std::string& g) { return std::string(kReshape) + g; }
+std::string with_reshape(const std::string& g) {
+  return std::string(kReshape) + g;
+}
 
 const char* kSquare =
     "glBegin(GL_QUADS); glVertex2f(-20,-20); glVertex2f(20,-20); glVertex2f(20,20);"
@@ -29,7 +31,8 @@ TEST(RuntimeTest, ThreeLeftPressesMoveTheRedSquareThirtyUnitsLeft) {
   p.files["patrat.c"] = aux_program(
       with_reshape("static float x = 0;\nvoid CALLBACK left(void) { x -= 10; }\n"),
       std::string("glClearColor(1,1,1,1); glClear(GL_COLOR_BUFFER_BIT); glLoadIdentity();"
-                  " glTranslatef(x, 0, 0); glColor3f(1,0,0);") + kSquare + " glFlush();",
+                  " glTranslatef(x, 0, 0); glColor3f(1,0,0);") +
+          kSquare + " glFlush();",
       "auxReshapeFunc(myReshape); auxKeyFunc(AUX_LEFT, left);");
   p.script = json::parse(R"({"steps": [{"capture": "initial"}, {"key": "LEFT", "repeat": 3},
                                       {"capture": "moved"}]})");
@@ -70,10 +73,11 @@ TEST(RuntimeTest, EscapeBeforeTheScriptEndsIsAnEarlyExit) {
 
 TEST(RuntimeTest, DoubleBufferedWindowShowsTheLastSwappedBuffer) {
   Program p;
-  p.files["dbl.c"] = aux_program(
-      "", "glClearColor(1,0,0,1); glClear(GL_COLOR_BUFFER_BIT); auxSwapBuffers();"
-          " glClearColor(0,0,1,1); glClear(GL_COLOR_BUFFER_BIT);",
-      "", "AUX_DOUBLE | AUX_RGB");
+  p.files["dbl.c"] =
+      aux_program("",
+                  "glClearColor(1,0,0,1); glClear(GL_COLOR_BUFFER_BIT); auxSwapBuffers();"
+                  " glClearColor(0,0,1,1); glClear(GL_COLOR_BUFFER_BIT);",
+                  "", "AUX_DOUBLE | AUX_RGB");
   RunOut r = run(p);
   EXPECT_EQ(r.frames.at("initial").at(100, 100), kRed);
   EXPECT_EQ(r.run["window"]["display_mode"]["double"], true);
@@ -81,9 +85,9 @@ TEST(RuntimeTest, DoubleBufferedWindowShowsTheLastSwappedBuffer) {
 
 TEST(RuntimeTest, DoubleBufferedProgramThatNeverSwapsShowsAnEmptyWindow) {
   Program p;
-  p.files["noswap.c"] = aux_program(
-      "", "glClearColor(1,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glFlush();", "",
-      "AUX_DOUBLE | AUX_RGB");
+  p.files["noswap.c"] =
+      aux_program("", "glClearColor(1,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glFlush();", "",
+                  "AUX_DOUBLE | AUX_RGB");
   RunOut r = run(p);
   EXPECT_EQ(r.frames.at("initial").count(kBlack, 0), 200 * 200);
   EXPECT_EQ(r.run["frames_presented"], 0);
@@ -91,8 +95,7 @@ TEST(RuntimeTest, DoubleBufferedProgramThatNeverSwapsShowsAnEmptyWindow) {
 
 TEST(RuntimeTest, SingleBufferedWindowShowsWhatWasDrawnEvenWithoutFlush) {
   Program p;
-  p.files["single.c"] =
-      aux_program("", "glClearColor(0,1,0,1); glClear(GL_COLOR_BUFFER_BIT);", "");
+  p.files["single.c"] = aux_program("", "glClearColor(0,1,0,1); glClear(GL_COLOR_BUFFER_BIT);", "");
   RunOut r = run(p);
   EXPECT_EQ(r.frames.at("initial").at(100, 100), kGreen);
 }
@@ -165,11 +168,11 @@ TEST(RuntimeTest, ScriptWindowSizeOverridesAuxInitPosition) {
 
 TEST(RuntimeTest, ModelviewRotationsAccumulateBetweenFrames) {
   Program p;
-  p.files["spin.c"] = aux_program(
-      with_reshape("void CALLBACK k(void) {}\n"),
-      "glClear(GL_COLOR_BUFFER_BIT); glRotatef(90, 0, 0, 1); glColor3f(1,0,0);"
-      " glRectf(40, -10, 80, 10); glFlush();",
-      "auxReshapeFunc(myReshape); auxKeyFunc(AUX_SPACE, k);");
+  p.files["spin.c"] =
+      aux_program(with_reshape("void CALLBACK k(void) {}\n"),
+                  "glClear(GL_COLOR_BUFFER_BIT); glRotatef(90, 0, 0, 1); glColor3f(1,0,0);"
+                  " glRectf(40, -10, 80, 10); glFlush();",
+                  "auxReshapeFunc(myReshape); auxKeyFunc(AUX_SPACE, k);");
   p.script = json::parse(R"({"steps": [{"capture": "quarter"}, {"key": "SPACE"},
                                       {"capture": "half"}]})");
   RunOut r = run(p);
@@ -203,11 +206,12 @@ TEST(RuntimeTest, DepthTestingWorksOnlyWithADepthBufferRequested) {
 
 TEST(RuntimeTest, FramesCapturedBeforeACrashAreKept) {
   Program p;
-  p.files["crash.c"] = aux_program(
-      "void CALLBACK boom(void) { printf(\"boom\\n\"); *(volatile int*)0 = 1; }\n",
-      "glClearColor(0,1,0,1); glClear(GL_COLOR_BUFFER_BIT); glFlush();",
-      "auxKeyFunc(AUX_c, boom);");
-  p.script = json::parse(R"({"steps": [{"capture": "before"}, {"key": "c"}, {"capture": "after"}]})");
+  p.files["crash.c"] =
+      aux_program("void CALLBACK boom(void) { printf(\"boom\\n\"); *(volatile int*)0 = 1; }\n",
+                  "glClearColor(0,1,0,1); glClear(GL_COLOR_BUFFER_BIT); glFlush();",
+                  "auxKeyFunc(AUX_c, boom);");
+  p.script =
+      json::parse(R"({"steps": [{"capture": "before"}, {"key": "c"}, {"capture": "after"}]})");
   RunOut r = run(p);
   EXPECT_EQ(r.run["outcome"], "crashed");
   EXPECT_EQ(r.run["signal"], "SIGSEGV");
@@ -219,8 +223,9 @@ TEST(RuntimeTest, FramesCapturedBeforeACrashAreKept) {
 
 TEST(RuntimeTest, AnExitStatusOfTheProgramIsReported) {
   Program p;
-  p.files["exit.c"] = aux_program("void CALLBACK q(void) { exit(3); }\n",
-                                  "glClear(GL_COLOR_BUFFER_BIT); glFlush();", "auxKeyFunc(AUX_q, q);");
+  p.files["exit.c"] =
+      aux_program("void CALLBACK q(void) { exit(3); }\n",
+                  "glClear(GL_COLOR_BUFFER_BIT); glFlush();", "auxKeyFunc(AUX_q, q);");
   p.script = json::parse(R"({"steps": [{"key": "q"}, {"capture": "never"}]})");
   RunOut r = run(p);
   EXPECT_EQ(r.run["outcome"], "exited");
@@ -245,7 +250,8 @@ TEST(RuntimeTest, MainLoopWithoutDisplayDrawsFromTheIdleFunction) {
       " glFlush(); }\n"
       "int main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0,0,50,50);"
       " auxInitWindow(\"idle\"); auxIdleFunc(idle); auxMainLoop(NULL); return 0; }\n";
-  p.script = json::parse(R"({"steps": [{"capture": "before"}, {"idle": 1}, {"capture": "after"}]})");
+  p.script =
+      json::parse(R"({"steps": [{"capture": "before"}, {"idle": 1}, {"capture": "after"}]})");
   RunOut r = run(p);
   EXPECT_EQ(r.frames.at("before").at(5, 5), kBlack);
   EXPECT_EQ(r.frames.at("after").at(5, 5), kGreen);
@@ -295,12 +301,14 @@ TEST(RuntimeTest, SandboxedRunRendersTheSameFramesAsAnUnsandboxedOne) {
 
 TEST(RuntimeTest, TraceCountsTheStudentsCallsAndPrimitiveModes) {
   Program p;
-  p.files["trace.c"] = aux_program(
-      "", "glClear(GL_COLOR_BUFFER_BIT); glBegin(GL_QUAD_STRIP); glVertex2f(0,0); glEnd();"
-          " auxWireSphere(10); glFlush();", "");
+  p.files["trace.c"] =
+      aux_program("",
+                  "glClear(GL_COLOR_BUFFER_BIT); glBegin(GL_QUAD_STRIP); glVertex2f(0,0); glEnd();"
+                  " auxWireSphere(10); glFlush();",
+                  "");
   RunOut r = run(p);
   const json& calls = r.run["trace"]["calls"];
-  EXPECT_EQ(calls["glBegin"], 1);            // the sphere's own GL calls are not the student's
+  EXPECT_EQ(calls["glBegin"], 1);  // the sphere's own GL calls are not the student's
   EXPECT_EQ(calls["auxWireSphere"], 1);
   EXPECT_FALSE(calls.contains("gluSphere"));
   EXPECT_EQ(r.run["trace"]["begin_modes"]["GL_QUAD_STRIP"], 1);

@@ -1,8 +1,8 @@
 // The event script format (docs/script.md): accepted shapes, and bad scripts rejected with a
 // message that names the step.
-#include <gtest/gtest.h>
-
 #include "script/script.h"
+
+#include <gtest/gtest.h>
 
 namespace glgrade::script {
 namespace {

@@ -57,7 +57,8 @@ TEST(VirtualTimeTest, BusyWaitOnTheClockEnds) {
 
 const char* kIdleCounter =
     "static int calls = 0;\n"
-    "void CALLBACK idle(void) { calls++; printf(\"%d@%lu\\n\", calls, (unsigned long)GetTickCount()); }\n"
+    "void CALLBACK idle(void) { calls++; printf(\"%d@%lu\\n\", calls, (unsigned "
+    "long)GetTickCount()); }\n"
     "void CALLBACK display(void) { glClear(GL_COLOR_BUFFER_BIT); glFlush(); }\n"
     "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0,0,20,20);\n"
     "  auxInitWindow(\"idle\"); auxIdleFunc(idle); auxMainLoop(display); }\n";

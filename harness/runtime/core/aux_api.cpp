@@ -2,20 +2,14 @@
 #include <cwchar>
 #include <string>
 
-#include "runtime.h"
 #include "rt_log.h"
+#include "runtime.h"
 
 using namespace glgrade;
 
 namespace {
 GLenum g_policy = AUX_MINIMUM_CRITERIA;
 GLint g_mode_id = 0;
-
-std::string narrow(LPCWSTR w) {
-  std::string s;
-  for (; w && *w; ++w) s += (*w < 0x80) ? static_cast<char>(*w) : '?';
-  return s;
-}
 
 // Opaque handles the program only passes around; never dereferenced.
 template <typename H>
@@ -26,16 +20,22 @@ H handle() {
 
 extern "C" {
 
-void APIENTRY auxInitDisplayMode(GLenum mode) { rt::set_mode(mode); }
+void APIENTRY auxInitDisplayMode(GLenum mode) {
+  rt::set_mode(mode);
+}
 
-void APIENTRY auxInitPosition(int x, int y, int w, int h) { rt::set_requested_geometry(x, y, w, h); }
+void APIENTRY auxInitPosition(int x, int y, int w, int h) {
+  rt::set_requested_geometry(x, y, w, h);
+}
 
 GLenum APIENTRY auxInitWindowA(LPCSTR title) {
   rt::open_window(title ? title : "");
   return GL_TRUE;
 }
 
-GLenum APIENTRY auxInitWindowW(LPCWSTR title) { return auxInitWindowA(narrow(title).c_str()); }
+GLenum APIENTRY auxInitWindowW(LPCWSTR title) {
+  return auxInitWindowA(rt::narrow(title).c_str());
+}
 
 void APIENTRY auxCloseWindow(void) {}
 
@@ -44,7 +44,9 @@ void APIENTRY auxQuit(void) {
   rt::finish_run(0);
 }
 
-void APIENTRY auxSwapBuffers(void) { rt::swap_buffers(); }
+void APIENTRY auxSwapBuffers(void) {
+  rt::swap_buffers();
+}
 
 void APIENTRY auxMainLoop(AUXMAINPROC display) {
   rt::callbacks().display = display;
@@ -53,7 +55,9 @@ void APIENTRY auxMainLoop(AUXMAINPROC display) {
   rt::leave_event_loop(depth);
 }
 
-void APIENTRY auxExposeFunc(AUXEXPOSEPROC f) { rt::callbacks().expose = f; }
+void APIENTRY auxExposeFunc(AUXEXPOSEPROC f) {
+  rt::callbacks().expose = f;
+}
 
 void APIENTRY auxReshapeFunc(AUXRESHAPEPROC f) {
   // As the original: the reshape function serves for both reshape and expose.
@@ -61,17 +65,31 @@ void APIENTRY auxReshapeFunc(AUXRESHAPEPROC f) {
   rt::callbacks().expose = reinterpret_cast<AUXEXPOSEPROC>(f);
 }
 
-void APIENTRY auxIdleFunc(AUXIDLEPROC f) { rt::callbacks().idle = f; }
+void APIENTRY auxIdleFunc(AUXIDLEPROC f) {
+  rt::callbacks().idle = f;
+}
 
-void APIENTRY auxKeyFunc(int key, AUXKEYPROC f) { rt::add_key(key, f); }
+void APIENTRY auxKeyFunc(int key, AUXKEYPROC f) {
+  rt::add_key(key, f);
+}
 
-void APIENTRY auxMouseFunc(int button, int mode, AUXMOUSEPROC f) { rt::add_mouse(button, mode, f); }
+void APIENTRY auxMouseFunc(int button, int mode, AUXMOUSEPROC f) {
+  rt::add_mouse(button, mode, f);
+}
 
-void APIENTRY auxGetMouseLoc(int* x, int* y) { rt::mouse_location(x, y); }
+void APIENTRY auxGetMouseLoc(int* x, int* y) {
+  rt::mouse_location(x, y);
+}
 
-HWND APIENTRY auxGetHWND(void) { return handle<HWND>(); }
-HDC APIENTRY auxGetHDC(void) { return handle<HDC>(); }
-HGLRC APIENTRY auxGetHGLRC(void) { return handle<HGLRC>(); }
+HWND APIENTRY auxGetHWND(void) {
+  return handle<HWND>();
+}
+HDC APIENTRY auxGetHDC(void) {
+  return handle<HDC>();
+}
+HGLRC APIENTRY auxGetHGLRC(void) {
+  return handle<HGLRC>();
+}
 
 GLenum APIENTRY auxInitDisplayModePolicy(GLenum policy) {
   g_policy = policy;
@@ -81,8 +99,14 @@ GLenum APIENTRY auxInitDisplayModeID(GLint id) {
   g_mode_id = id;
   return GL_TRUE;
 }
-GLenum APIENTRY auxGetDisplayModePolicy(void) { return g_policy; }
-GLint APIENTRY auxGetDisplayModeID(void) { return g_mode_id; }
-GLenum APIENTRY auxGetDisplayMode(void) { return rt::mode().raw; }
+GLenum APIENTRY auxGetDisplayModePolicy(void) {
+  return g_policy;
+}
+GLint APIENTRY auxGetDisplayModeID(void) {
+  return g_mode_id;
+}
+GLenum APIENTRY auxGetDisplayMode(void) {
+  return rt::mode().raw;
+}
 
 }  // extern "C"

@@ -1,9 +1,10 @@
+#include "protocol/channel.h"
+
 #include <cstdarg>
 #include <cstdio>
 
-#include "protocol/channel.h"
-#include "runtime.h"
 #include "rt_log.h"
+#include "runtime.h"
 
 namespace glgrade::rt {
 

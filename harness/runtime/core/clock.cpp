@@ -21,7 +21,9 @@ double read_clock() {
 }
 }  // namespace
 
-double now_ms() { return g_now_ms; }
+double now_ms() {
+  return g_now_ms;
+}
 
 void take_due_captures(double from, double to);  // player.cpp
 
@@ -42,10 +44,18 @@ using glgrade::rt::now_ms;
 
 extern "C" {
 
-void Sleep(DWORD ms) { advance_to(now_ms() + ms); }
-DWORD GetTickCount(void) { return static_cast<DWORD>(glgrade::rt::read_clock()); }
-ULONGLONG GetTickCount64(void) { return static_cast<ULONGLONG>(glgrade::rt::read_clock()); }
-DWORD timeGetTime(void) { return static_cast<DWORD>(glgrade::rt::read_clock()); }
+void Sleep(DWORD ms) {
+  advance_to(now_ms() + ms);
+}
+DWORD GetTickCount(void) {
+  return static_cast<DWORD>(glgrade::rt::read_clock());
+}
+ULONGLONG GetTickCount64(void) {
+  return static_cast<ULONGLONG>(glgrade::rt::read_clock());
+}
+DWORD timeGetTime(void) {
+  return static_cast<DWORD>(glgrade::rt::read_clock());
+}
 
 BOOL QueryPerformanceFrequency(LONGLONG* f) {
   if (f) *f = 1000000;

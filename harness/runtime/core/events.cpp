@@ -3,8 +3,8 @@
 // redraw after every handled event.
 #include <vector>
 
-#include "runtime.h"
 #include "rt_log.h"
+#include "runtime.h"
 
 namespace glgrade::rt {
 namespace {
@@ -29,9 +29,12 @@ int g_mouse_x = 0, g_mouse_y = 0;
 
 int table_of(int mode) {
   switch (mode) {
-    case AUX_MOUSEDOWN: return 0;
-    case AUX_MOUSEUP: return 1;
-    case AUX_MOUSELOC: return 2;
+    case AUX_MOUSEDOWN:
+      return 0;
+    case AUX_MOUSEUP:
+      return 1;
+    case AUX_MOUSELOC:
+      return 2;
   }
   return -1;
 }
@@ -53,15 +56,23 @@ void default_reshape(int w, int h) {
 
 }  // namespace
 
-Callbacks& callbacks() { return g_cb; }
-int callback_depth() { return g_depth; }
+Callbacks& callbacks() {
+  return g_cb;
+}
+int callback_depth() {
+  return g_depth;
+}
 int enter_event_loop() {
   int d = g_depth;
   g_depth = 0;
   return d;
 }
-void leave_event_loop(int depth) { g_depth = depth; }
-void enter_program() { ++g_depth; }
+void leave_event_loop(int depth) {
+  g_depth = depth;
+}
+void enter_program() {
+  ++g_depth;
+}
 
 void call_display() {
   if (g_cb.display) {
@@ -73,8 +84,10 @@ void call_display() {
 
 void call_reshape() {
   InCallback in;
-  if (g_cb.reshape) g_cb.reshape(width(), height());
-  else default_reshape(width(), height());
+  if (g_cb.reshape)
+    g_cb.reshape(width(), height());
+  else
+    default_reshape(width(), height());
   if (g_cb.expose) g_cb.expose(width(), height());
 }
 
@@ -87,8 +100,7 @@ void call_idle() {
 void add_key(int key, AUXKEYPROC f) {
   if (!f) return;
   if (g_keys.size() >= kKeyTable) {
-    glgrade_rt_log("auxKeyFunc: the key table holds %zu handlers; this one is ignored",
-                   kKeyTable);
+    glgrade_rt_log("auxKeyFunc: the key table holds %zu handlers; this one is ignored", kKeyTable);
     return;
   }
   g_keys.push_back({key, f});
@@ -97,8 +109,7 @@ void add_key(int key, AUXKEYPROC f) {
 void add_mouse(int button, int mode, AUXMOUSEPROC f) {
   int t = table_of(mode);
   if (t < 0 || !f) {
-    glgrade_rt_log("auxMouseFunc: mode %d is not AUX_MOUSEDOWN, AUX_MOUSEUP or AUX_MOUSELOC",
-                   mode);
+    glgrade_rt_log("auxMouseFunc: mode %d is not AUX_MOUSEDOWN, AUX_MOUSEUP or AUX_MOUSELOC", mode);
     return;
   }
   if (g_mouse[t].size() >= kMouseTable) {

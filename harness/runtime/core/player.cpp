@@ -39,7 +39,9 @@ Armed* armed_for(size_t step) {
   return nullptr;
 }
 
-void note_returned_to_loop() { g_blocked_since = -1; }
+void note_returned_to_loop() {
+  g_blocked_since = -1;
+}
 
 void redraw_if(bool handled) {
   if (handled) call_display();
@@ -58,8 +60,10 @@ void idle_once() {
 void run_time_until(double target) {
   const size_t step = g_idx;
   while (now_ms() < target && g_idx == step && !g_done) {
-    if (callbacks().idle) idle_once();
-    else advance_to(target);
+    if (callbacks().idle)
+      idle_once();
+    else
+      advance_to(target);
   }
 }
 
@@ -72,8 +76,10 @@ void run_event_step(const Step& st) {
     }
   } else if (const auto* m = std::get_if<Mouse>(&st)) {
     int b = button_mask(m->button);
-    if (m->down) g_held_buttons |= b;
-    else g_held_buttons &= ~b;
+    if (m->down)
+      g_held_buttons |= b;
+    else
+      g_held_buttons &= ~b;
     redraw_if(dispatch_mouse(b, m->down ? AUX_MOUSEDOWN : AUX_MOUSEUP, m->x, m->y));
   } else if (const auto* d = std::get_if<Drag>(&st)) {
     int b = button_mask(d->button);
@@ -142,9 +148,10 @@ void pump(bool in_callback) {
         send({{"type", "stuck"},
               {"virtual_ms", now_ms()},
               {"step", g_idx + 1},
-              {"message", "the program stayed inside one of its callbacks for 60 s of virtual "
-                          "time without returning to the event loop, so script step " +
-                              std::to_string(g_idx + 1) + " could not be delivered"}});
+              {"message",
+               "the program stayed inside one of its callbacks for 60 s of virtual "
+               "time without returning to the event loop, so script step " +
+                   std::to_string(g_idx + 1) + " could not be delivered"}});
         finish_run(0);
       }
       break;
@@ -175,12 +182,18 @@ void load_script(const Script& s) {
       g_armed.push_back({i, *c->at_ms});
 }
 
-const Script& current_script() { return g_script; }
-bool script_done() { return g_done; }
+const Script& current_script() {
+  return g_script;
+}
+bool script_done() {
+  return g_done;
+}
 
 // True when the step being played is the last one: an ESC there ends the script, not the run
 // before its end.
-bool on_last_step() { return g_idx + 1 >= g_script.steps.size(); }
+bool on_last_step() {
+  return g_idx + 1 >= g_script.steps.size();
+}
 
 void mark_done_on_quit() {
   if (!g_done && on_last_step() && !g_script.steps.empty() &&
@@ -223,6 +236,8 @@ void run_main_loop() {
   pump(false);
 }
 
-void pump_in_callback() { pump(true); }
+void pump_in_callback() {
+  pump(true);
+}
 
 }  // namespace glgrade::rt

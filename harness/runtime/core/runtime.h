@@ -6,11 +6,10 @@
 #include <GL/glaux.h>
 
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "script/script.h"
 
@@ -33,6 +32,13 @@ struct Image {
   std::vector<uint8_t> rgba;  // top-down rows, alpha 255: what the window shows
 };
 
+// A wide string from a W entry point, for logs and titles (non-ASCII shows as '?').
+inline std::string narrow(const wchar_t* w) {
+  std::string s;
+  for (; w && *w; ++w) s += (*w < 0x80) ? static_cast<char>(*w) : '?';
+  return s;
+}
+
 // --- results channel (channel.cpp) ---
 void send(const nlohmann::json& header, const void* payload = nullptr, size_t bytes = 0);
 void fault(const char* who, const std::string& message);  // sends "fault"; does not exit
@@ -44,19 +50,19 @@ double now_ms();
 void advance_to(double t);
 
 // --- window (window.cpp) ---
-void warm_up();                                  // before the student's code is loaded
-void open_window(const std::string& title);      // at auxInitWindow
+void warm_up();                              // before the student's code is loaded
+void open_window(const std::string& title);  // at auxInitWindow
 bool window_open();
 int width();
 int height();
 const DisplayMode& mode();
 void set_mode(unsigned raw);
 void set_requested_geometry(int x, int y, int w, int h);
-void resize(int w, int h);                       // reallocates the framebuffer
-void swap_buffers();                             // double-buffered present
-void on_flush(bool finish);                      // single-buffered present hint
-void end_of_display();                           // after each display callback
-const Image& visible();                          // what the window shows now
+void resize(int w, int h);   // reallocates the framebuffer
+void swap_buffers();         // double-buffered present
+void on_flush(bool finish);  // single-buffered present hint
+void end_of_display();       // after each display callback
+const Image& visible();      // what the window shows now
 long frames_presented();
 double visible_since_ms();
 
@@ -68,30 +74,30 @@ struct Callbacks {
   AUXIDLEPROC idle = nullptr;
 };
 Callbacks& callbacks();
-int callback_depth();  // > 0 while the student's code runs outside the event loop
+int callback_depth();    // > 0 while the student's code runs outside the event loop
 int enter_event_loop();  // auxMainLoop: the loop itself is not the program's code
 void leave_event_loop(int depth);
-void enter_program();    // the runner, around the program's main
+void enter_program();  // the runner, around the program's main
 void call_display();
 void call_reshape();
 void call_idle();
 void add_key(int key, AUXKEYPROC f);
 void add_mouse(int button, int mode, AUXMOUSEPROC f);
-bool dispatch_key(int code);                     // true if any handler ran
+bool dispatch_key(int code);  // true if any handler ran
 bool dispatch_mouse(int button, int mode, int x, int y);
 void mouse_location(int* x, int* y);
 
 // --- the script (player.cpp) ---
 void load_script(const script::Script& s);
 const script::Script& current_script();
-void run_main_loop();           // from auxMainLoop: start-up, then the steps; returns when done
-void pump_in_callback();        // from the clock, while a callback runs
+void run_main_loop();     // from auxMainLoop: start-up, then the steps; returns when done
+void pump_in_callback();  // from the clock, while a callback runs
 bool script_done();
 void mark_done_on_quit();  // auxQuit on the script's last step ends the script
 void take_capture(const std::string& name, double at_ms);
 
 // --- ending the run (runner) ---
-[[noreturn]] void finish_run(int exit_code);     // sends "end", exits the process
+[[noreturn]] void finish_run(int exit_code);  // sends "end", exits the process
 void send_end();
 
 }  // namespace glgrade::rt

@@ -1,26 +1,23 @@
 // The Windows calls lab programs make, answered as a headless run can: message boxes are logged
 // and answered with their default button, console reads return ESC at once.
+#include <conio.h>
+
 #include <cstdio>
 #include <string>
 
-#include <conio.h>
-
-#include "runtime.h"
 #include "rt_log.h"
+#include "runtime.h"
 
 using namespace glgrade;
 
 namespace {
-std::string narrow(LPCWSTR w) {
-  std::string s;
-  for (; w && *w; ++w) s += (*w < 0x80) ? static_cast<char>(*w) : '?';
-  return s;
-}
 
 int default_button(UINT type) {
   switch (type & 0xF) {
-    case MB_YESNO: return IDYES;
-    default: return IDOK;
+    case MB_YESNO:
+      return IDYES;
+    default:
+      return IDOK;
   }
 }
 }  // namespace
@@ -33,7 +30,7 @@ int MessageBoxA(HWND, LPCSTR text, LPCSTR caption, UINT type) {
 }
 
 int MessageBoxW(HWND h, LPCWSTR text, LPCWSTR caption, UINT type) {
-  return MessageBoxA(h, narrow(text).c_str(), narrow(caption).c_str(), type);
+  return MessageBoxA(h, rt::narrow(text).c_str(), rt::narrow(caption).c_str(), type);
 }
 
 void PostQuitMessage(int code) {
@@ -41,18 +38,28 @@ void PostQuitMessage(int code) {
   rt::finish_run(code);
 }
 
-void ExitProcess(UINT code) { rt::finish_run(static_cast<int>(code)); }
+void ExitProcess(UINT code) {
+  rt::finish_run(static_cast<int>(code));
+}
 
-void OutputDebugStringA(LPCSTR s) { glgrade_rt_log("OutputDebugString: %s", s ? s : ""); }
+void OutputDebugStringA(LPCSTR s) {
+  glgrade_rt_log("OutputDebugString: %s", s ? s : "");
+}
 
-DWORD GetLastError(void) { return 0; }
+DWORD GetLastError(void) {
+  return 0;
+}
 
 // A program waiting for a key before it closes: the script gets its chance to run first.
 int _getch(void) {
   if (rt::window_open()) rt::pump_in_callback();
   return AUX_ESCAPE;
 }
-int _getche(void) { return _getch(); }
-int _kbhit(void) { return 0; }
+int _getche(void) {
+  return _getch();
+}
+int _kbhit(void) {
+  return 0;
+}
 
 }  // extern "C"

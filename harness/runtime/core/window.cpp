@@ -7,8 +7,8 @@
 
 #include <cstring>
 
-#include "runtime.h"
 #include "rt_log.h"
+#include "runtime.h"
 
 namespace glgrade::rt {
 namespace {
@@ -28,13 +28,15 @@ int g_w = 0, g_h = 0;
 bool g_open = false;
 DisplayMode g_mode;
 int g_req_w = 300, g_req_h = 300;  // auxInitPosition's size (the Microsoft default is 300)
-Image g_front;                      // double-buffered: what the last swap presented
+Image g_front;                     // double-buffered: what the last swap presented
 Image g_visible;
 long g_frames = 0;
 double g_visible_since = 0;
 bool g_flushed_in_display = false;
 
-int bytes_per_pixel() { return g_cfg.format == OSMESA_RGBA ? 4 : 3; }
+int bytes_per_pixel() {
+  return g_cfg.format == OSMESA_RGBA ? 4 : 3;
+}
 
 bool make_current() {
   g_buffer.assign(static_cast<size_t>(g_w) * g_h * bytes_per_pixel(), 0);
@@ -99,14 +101,9 @@ void keep_alpha_at_one() {
 }  // namespace
 
 nlohmann::json DisplayMode::to_json() const {
-  return {{"raw", raw},
-          {"double", double_buffer()},
-          {"rgb", !index()},
-          {"alpha", alpha()},
-          {"depth", depth_bits() > 0},
-          {"depth_bits", depth_bits()},
-          {"stencil", stencil()},
-          {"accum", accum()}};
+  return {{"raw", raw},           {"double", double_buffer()}, {"rgb", !index()},
+          {"alpha", alpha()},     {"depth", depth_bits() > 0}, {"depth_bits", depth_bits()},
+          {"stencil", stencil()}, {"accum", accum()}};
 }
 
 // Paying LLVM/llvmpipe start-up and the first shader compilations here, while the host is
@@ -117,18 +114,37 @@ void warm_up() {
   create_context(Config{});
   make_current();
   glPushAttrib(GL_ALL_ATTRIB_BITS);
-  glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glColor3f(1, 0, 0);
-  glBegin(GL_QUADS);
-  glVertex2f(-.5f, -.5f); glVertex2f(.5f, -.5f); glVertex2f(.5f, .5f); glVertex2f(-.5f, .5f);
-  glEnd();
-  glBegin(GL_LINES);
-  glVertex2f(-1, 0); glVertex2f(1, 0);
-  glEnd();
-  glBegin(GL_POINTS);
-  glVertex2f(0, 0);
-  glEnd();
+  // llvmpipe compiles a shader variant per state, the colour mask included: warm the variants
+  // of a window without AUX_ALPHA (alpha writes masked), the lab programs' usual window.
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  for (int pass = 0; pass < 2; ++pass) {
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glShadeModel(pass ? GL_FLAT : GL_SMOOTH);
+    glColor3f(1, 0, 0);
+    glBegin(GL_QUADS);
+    glVertex2f(-.5f, -.5f);
+    glVertex2f(.5f, -.5f);
+    glVertex2f(.5f, .5f);
+    glVertex2f(-.5f, .5f);
+    glEnd();
+    glBegin(GL_TRIANGLES);
+    glColor3f(0, 1, 0);
+    glVertex2f(-1, -1);
+    glColor3f(0, 0, 1);
+    glVertex2f(1, -1);
+    glColor3f(1, 1, 0);
+    glVertex2f(0, 1);
+    glEnd();
+    glBegin(GL_LINES);
+    glVertex2f(-1, 0);
+    glVertex2f(1, 0);
+    glEnd();
+    glBegin(GL_POINTS);
+    glVertex2f(0, 0);
+    glEnd();
+    glFlush();
+  }
   glFinish();
   glPopAttrib();
 }
@@ -139,7 +155,9 @@ void set_mode(unsigned raw) {
                          AUX_DEPTH24 | AUX_STENCIL | AUX_AUX | AUX_DEPTH16 | AUX_FIXED_332_PAL;
   g_mode.raw = raw & known;
 }
-const DisplayMode& mode() { return g_mode; }
+const DisplayMode& mode() {
+  return g_mode;
+}
 
 void set_requested_geometry(int, int, int w, int h) {
   if (w > 0 && h > 0) {
@@ -175,9 +193,15 @@ void open_window(const std::string& title) {
         {"display_mode", g_mode.to_json()}});
 }
 
-bool window_open() { return g_open; }
-int width() { return g_w; }
-int height() { return g_h; }
+bool window_open() {
+  return g_open;
+}
+int width() {
+  return g_w;
+}
+int height() {
+  return g_h;
+}
 
 void resize(int w, int h) {
   g_w = w;
@@ -218,10 +242,18 @@ const Image& visible() {
   return g_visible;
 }
 
-long frames_presented() { return g_frames; }
-double visible_since_ms() { return g_visible_since; }
+long frames_presented() {
+  return g_frames;
+}
+double visible_since_ms() {
+  return g_visible_since;
+}
 
 }  // namespace glgrade::rt
 
-extern "C" void glgrade_rt_on_flush(int is_finish) { glgrade::rt::on_flush(is_finish != 0); }
-extern "C" void glgrade_rt_on_color_mask(void) { glgrade::rt::keep_alpha_at_one(); }
+extern "C" void glgrade_rt_on_flush(int is_finish) {
+  glgrade::rt::on_flush(is_finish != 0);
+}
+extern "C" void glgrade_rt_on_color_mask(void) {
+  glgrade::rt::keep_alpha_at_one();
+}
