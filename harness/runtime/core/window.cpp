@@ -106,47 +106,14 @@ nlohmann::json DisplayMode::to_json() const {
           {"stencil", stencil()}, {"accum", accum()}};
 }
 
-// Paying LLVM/llvmpipe start-up and the first shader compilations here, while the host is
-// still compiling the student's code, is what makes a run cheap. The state is restored so the
-// program sees a fresh context.
+// Paying OSMesa/llvmpipe start-up (the screen, LLVM's initialisation, the first context) here,
+// while the host is still compiling the student's code, takes it off a run's critical path.
+// Drawing to warm shader variants was measured to gain nothing: the program's first frames
+// took as long with as without.
 void warm_up() {
   g_w = g_h = 300;
   create_context(Config{});
   make_current();
-  glPushAttrib(GL_ALL_ATTRIB_BITS);
-  // llvmpipe compiles a shader variant per state, the colour mask included: warm the variants
-  // of a window without AUX_ALPHA (alpha writes masked), the lab programs' usual window.
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  for (int pass = 0; pass < 2; ++pass) {
-    glClearColor(1, 1, 1, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glShadeModel(pass ? GL_FLAT : GL_SMOOTH);
-    glColor3f(1, 0, 0);
-    glBegin(GL_QUADS);
-    glVertex2f(-.5f, -.5f);
-    glVertex2f(.5f, -.5f);
-    glVertex2f(.5f, .5f);
-    glVertex2f(-.5f, .5f);
-    glEnd();
-    glBegin(GL_TRIANGLES);
-    glColor3f(0, 1, 0);
-    glVertex2f(-1, -1);
-    glColor3f(0, 0, 1);
-    glVertex2f(1, -1);
-    glColor3f(1, 1, 0);
-    glVertex2f(0, 1);
-    glEnd();
-    glBegin(GL_LINES);
-    glVertex2f(-1, 0);
-    glVertex2f(1, 0);
-    glEnd();
-    glBegin(GL_POINTS);
-    glVertex2f(0, 0);
-    glEnd();
-    glFlush();
-  }
-  glFinish();
-  glPopAttrib();
 }
 
 void set_mode(unsigned raw) {
