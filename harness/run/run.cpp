@@ -185,6 +185,7 @@ StepLimits::StepLimits() {
 json run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Staged st = stage(o.files, o.install.include_dir);  // throws InputError
+  const double staging_ms = ms_since(t0);
   fs::create_directories(o.out_dir);
 
   json j;
@@ -271,8 +272,10 @@ json run(const Options& o) {
     j["signal"] = signal_name(r.signal);
   else
     j["exit_code"] = r.exit_code;
+  const auto tw = std::chrono::steady_clock::now();
   json errors = json::array();
   j["captures"] = captures_json(res, o.out_dir, &errors);
+  const double writing_ms = ms_since(tw);
   if (res.window) {
     json w = *res.window;
     w.erase("type");
@@ -293,7 +296,11 @@ json run(const Options& o) {
   if (!errors.empty()) j["host_errors"] = errors;
   program_output(j, r);
   j["run"] = step_json(r);
-  j["timing"] = {{"compile_ms", compile_ms}, {"run_ms", run_ms}, {"total_ms", ms_since(t0)}};
+  j["timing"] = {{"staging_ms", staging_ms},
+                 {"compile_ms", compile_ms},
+                 {"run_ms", run_ms},
+                 {"writing_ms", writing_ms},
+                 {"total_ms", ms_since(t0)}};
   if (res.end && (*res.end).contains("runner_ms"))
     j["timing"]["runner_ms"] = (*res.end)["runner_ms"];
   return j;
