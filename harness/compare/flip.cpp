@@ -109,9 +109,12 @@ struct Kernels {
   struct Term {
     cv::Mat g;
     float weight;
+    cv::Mat row, col;  // 1 x n and n x 1 (weight folded into col) for the two passes
   };
   std::array<std::vector<Term>, 3> colour;
   cv::Mat gauss, edge, point;  // feature detection, 1-D
+  // Row kernels, and column kernels scaled by 1/116 (the achromatic normalisation).
+  cv::Mat gauss_row, edge_row, point_row, gauss_col, edge_col, point_col;
   int margin = 0;
   float cmax = 1.0f;
 };
@@ -149,7 +152,8 @@ Kernels make_kernels(double ppd) {
       raw.emplace_back(g / sum, amplitude * sum * sum);  // 2-D mass of this term
       total += amplitude * sum * sum;
     }
-    for (auto& [g, mass] : raw) k.colour[c].push_back({g, mass / total});
+    for (auto& [g, mass] : raw)
+      k.colour[c].push_back({g, mass / total, g.reshape(1, 1).clone(), g * (mass / total)});
   }
   const float sd = 0.5f * kFeatureWidth * float(ppd);
   const int fr = int(std::ceil(3.0f * sd));
@@ -164,6 +168,12 @@ Kernels make_kernels(double ppd) {
   }
   normalize_signed(k.edge);
   normalize_signed(k.point);
+  k.gauss_row = k.gauss.reshape(1, 1).clone();
+  k.edge_row = k.edge.reshape(1, 1).clone();
+  k.point_row = k.point.reshape(1, 1).clone();
+  k.gauss_col = k.gauss / 116.0f;
+  k.edge_col = k.edge / 116.0f;
+  k.point_col = k.point / 116.0f;
   float gl, ga, gb, bl, ba, bb;
   linear_to_hunt(0, 1, 0, gl, ga, gb);
   linear_to_hunt(0, 0, 1, bl, ba, bb);
@@ -192,28 +202,48 @@ Planes to_ycxcz(const cv::Mat& rgba, const std::array<float, 256>& lut) {
   return p;
 }
 
-cv::Mat sep(const cv::Mat& src, const cv::Mat& kx, const cv::Mat& ky) {
-  cv::Mat dst;
-  cv::sepFilter2D(src, dst, CV_32F, kx, ky, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-  return dst;
-}
-
-cv::Mat csf_filter(const cv::Mat& plane, const std::vector<Kernels::Term>& terms) {
-  cv::Mat out = sep(plane, terms[0].g, terms[0].g) * terms[0].weight;
-  for (size_t t = 1; t < terms.size(); ++t)
-    out += sep(plane, terms[t].g, terms[t].g) * terms[t].weight;
+// One-dimensional passes over a region of interest. OpenCV reads a ROI's neighbours from the
+// parent matrix, so the replicate border applies only where the parent (the span grown by the
+// margin, clamped to the image) ends at the image's edge: each output pixel sees exactly the
+// neighbourhood the whole-frame filter would, and only the wanted pixels are computed.
+cv::Mat hpass(const cv::Mat& plane, const cv::Rect& roi, const cv::Mat& row_kernel) {
+  cv::Mat out;
+  cv::filter2D(plane(roi), out, CV_32F, row_kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
   return out;
 }
 
-struct Features {
-  cv::Mat edge, point;  // magnitudes
+cv::Mat vpass(const cv::Mat& plane, const cv::Rect& roi, const cv::Mat& col_kernel) {
+  return hpass(plane, roi, col_kernel);
+}
+
+// The filtered planes of one image over the inner span: CSF-filtered Y, Cx, Cz, and the x/y
+// responses of the edge and point detectors on the normalised achromatic channel.
+struct Filtered {
+  cv::Mat y, cx, cz, ex, ey, px, py;
 };
 
-Features features(const cv::Mat& ycxcz_y, const Kernels& k) {
-  const cv::Mat lum = (ycxcz_y + 16.0f) / 116.0f;  // normalised achromatic channel, [0, 1]
-  Features f;
-  cv::magnitude(sep(lum, k.edge, k.gauss), sep(lum, k.gauss, k.edge), f.edge);
-  cv::magnitude(sep(lum, k.point, k.gauss), sep(lum, k.gauss, k.point), f.point);
+Filtered filter_span(const Planes& p, const Kernels& k, const cv::Rect& cols,
+                     const cv::Rect& rows) {
+  Filtered f;
+  auto csf = [&](const cv::Mat& plane, int c) {
+    const auto& terms = k.colour[c];
+    cv::Mat out = vpass(hpass(plane, cols, terms[0].row), rows, terms[0].col);
+    for (size_t t = 1; t < terms.size(); ++t)
+      out += vpass(hpass(plane, cols, terms[t].row), rows, terms[t].col);
+    return out;
+  };
+  f.y = csf(p.y, 0);
+  f.cx = csf(p.cx, 1);
+  f.cz = csf(p.cz, 2);
+  // The detectors' positive and negative weights cancel, so filtering Y instead of
+  // (Y + 16) / 116 and folding 1/116 into the column kernels gives the same responses; the
+  // Gaussian's horizontal pass is shared by the y responses.
+  const cv::Mat hg = hpass(p.y, cols, k.gauss_row), he = hpass(p.y, cols, k.edge_row),
+                hp = hpass(p.y, cols, k.point_row);
+  f.ex = vpass(he, rows, k.gauss_col);
+  f.ey = vpass(hg, rows, k.edge_col);
+  f.px = vpass(hp, rows, k.gauss_col);
+  f.py = vpass(hg, rows, k.point_col);
   return f;
 }
 
@@ -228,6 +258,33 @@ inline void filtered_to_hunt(float Y, float Cx, float Cz, float& L, float& A, fl
   linear_to_hunt(r, g, b, L, A, B);
 }
 
+// Error of n pixels from the filtered planes of both images. Branch-free and restrict-qualified
+// so it vectorises; far pixels are zeroed by the caller.
+void flip_row(const float* __restrict ry, const float* __restrict rx, const float* __restrict rz,
+              const float* __restrict sy, const float* __restrict sx, const float* __restrict sz,
+              const float* __restrict rex, const float* __restrict rey,
+              const float* __restrict rpx, const float* __restrict rpy,
+              const float* __restrict sex, const float* __restrict sey,
+              const float* __restrict spx, const float* __restrict spy, int n, float cmax,
+              float* __restrict err) {
+  const float kn = kPc * cmax, low_gain = kPt / kn, high_gain = (1 - kPt) / (cmax - kn);
+  for (int i = 0; i < n; ++i) {
+    float l1, a1, b1, l2, a2, b2;
+    filtered_to_hunt(ry[i], rx[i], rz[i], l1, a1, b1);
+    filtered_to_hunt(sy[i], sx[i], sz[i], l2, a2, b2);
+    const float e = fast_pow(hyab(l1, a1, b1, l2, a2, b2), kQc);
+    const float low = e * low_gain, high = kPt + (e - kn) * high_gain;
+    const float colour = std::min(e < kn ? low : high, 1.0f);
+    const float re = std::sqrt(rex[i] * rex[i] + rey[i] * rey[i]),
+                se = std::sqrt(sex[i] * sex[i] + sey[i] * sey[i]);
+    const float rp = std::sqrt(rpx[i] * rpx[i] + rpy[i] * rpy[i]),
+                sp = std::sqrt(spx[i] * spx[i] + spy[i] * spy[i]);
+    const float de = std::abs(re - se), dp = std::abs(rp - sp);
+    const float feature = std::min(std::sqrt(std::max(de, dp) * float(M_SQRT1_2)), 1.0f);
+    err[i] = fast_pow(colour, 1.0f - feature);
+  }
+}
+
 }  // namespace
 
 FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv::Mat& changed,
@@ -239,7 +296,6 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
   std::array<float, 256> lut;
   for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(i / 255.0f);
   const Kernels k = make_kernels(ppd);
-  const float knee = kPc * k.cmax;
   // Pixels farther than the widest kernel radius from any change have error exactly 0; inside
   // a dirty tile most pixels are such, so the per-pixel colour maths is skipped for them.
   cv::Mat near;
@@ -255,39 +311,31 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
   // Spans of 256 px keep each float plane near 90 KiB at ppd 67.
   for_each_dirty_span(ref.size(), changed, k.margin, 256, [&](cv::Rect inner, cv::Rect outer) {
     const Planes pr = to_ycxcz(ref(outer), lut), ps = to_ycxcz(sub(outer), lut);
-    const cv::Mat ry = csf_filter(pr.y, k.colour[0]), rx = csf_filter(pr.cx, k.colour[1]),
-                  rz = csf_filter(pr.cz, k.colour[2]);
-    const cv::Mat sy = csf_filter(ps.y, k.colour[0]), sx = csf_filter(ps.cx, k.colour[1]),
-                  sz = csf_filter(ps.cz, k.colour[2]);
-    const Features fr = features(pr.y, k), fs = features(ps.y, k);
     const int ox = inner.x - outer.x, oy = inner.y - outer.y;
+    const cv::Rect cols(ox, 0, inner.width, outer.height), rows(0, oy, inner.width, inner.height);
+    const Filtered fr = filter_span(pr, k, cols, rows), fs = filter_span(ps, k, cols, rows);
     std::vector<float> err_row(inner.width);
     float* err = err_row.data();
-    // Locals, not captures, so the vectoriser sees loop invariants.
-    const float cmax = k.cmax, kn = knee, low_gain = kPt / knee,
-                high_gain = (1 - kPt) / (cmax - kn);
     for (int r = 0; r < inner.height; ++r) {
-      const int o = oy + r;
-      const float *p_ry = ry.ptr<float>(o) + ox, *p_rx = rx.ptr<float>(o) + ox,
-                  *p_rz = rz.ptr<float>(o) + ox, *p_sy = sy.ptr<float>(o) + ox,
-                  *p_sx = sx.ptr<float>(o) + ox, *p_sz = sz.ptr<float>(o) + ox;
-      const float *p_re = fr.edge.ptr<float>(o) + ox, *p_se = fs.edge.ptr<float>(o) + ox,
-                  *p_rp = fr.point.ptr<float>(o) + ox, *p_sp = fs.point.ptr<float>(o) + ox;
-      // Branch-free over the whole row so it vectorises; far pixels are zeroed afterwards.
-      for (int i = 0; i < inner.width; ++i) {
-        float l1, a1, b1, l2, a2, b2;
-        filtered_to_hunt(p_ry[i], p_rx[i], p_rz[i], l1, a1, b1);
-        filtered_to_hunt(p_sy[i], p_sx[i], p_sz[i], l2, a2, b2);
-        const float e = fast_pow(hyab(l1, a1, b1, l2, a2, b2), kQc);
-        const float low = e * low_gain, high = kPt + (e - kn) * high_gain;
-        const float colour = std::min(e < kn ? low : high, 1.0f);
-        const float de = std::abs(p_re[i] - p_se[i]), dp = std::abs(p_rp[i] - p_sp[i]);
-        const float feature = std::min(std::sqrt(std::max(de, dp) * float(M_SQRT1_2)), 1.0f);
-        err[i] = fast_pow(colour, 1.0f - feature);
-      }
+      const float *p_ry = fr.y.ptr<float>(r), *p_rx = fr.cx.ptr<float>(r),
+                  *p_rz = fr.cz.ptr<float>(r), *p_sy = fs.y.ptr<float>(r),
+                  *p_sx = fs.cx.ptr<float>(r), *p_sz = fs.cz.ptr<float>(r);
+      const float *p_rex = fr.ex.ptr<float>(r), *p_rey = fr.ey.ptr<float>(r),
+                  *p_rpx = fr.px.ptr<float>(r), *p_rpy = fr.py.ptr<float>(r);
+      const float *p_sex = fs.ex.ptr<float>(r), *p_sey = fs.ey.ptr<float>(r),
+                  *p_spx = fs.px.ptr<float>(r), *p_spy = fs.py.ptr<float>(r);
       const uint8_t* keep = near.empty() ? nullptr : near.ptr<uint8_t>(inner.y + r) + inner.x;
+      // Only the stretch of the row near a change can have an error; elsewhere it is 0.
+      int lo = 0, hi = inner.width;
+      if (keep) {
+        while (lo < hi && !keep[lo]) ++lo;
+        while (hi > lo && !keep[hi - 1]) --hi;
+      }
+      flip_row(p_ry + lo, p_rx + lo, p_rz + lo, p_sy + lo, p_sx + lo, p_sz + lo, p_rex + lo,
+               p_rey + lo, p_rpx + lo, p_rpy + lo, p_sex + lo, p_sey + lo, p_spx + lo,
+               p_spy + lo, hi - lo, k.cmax, err + lo);
       float* out = want_map ? res.map.ptr<float>(inner.y + r) + inner.x : nullptr;
-      for (int i = 0; i < inner.width; ++i) {
+      for (int i = lo; i < hi; ++i) {
         const float v = (keep && !keep[i]) ? 0.0f : err[i];
         if (out) out[i] = v;
         if (v <= 0.0f) continue;
