@@ -1,6 +1,8 @@
 #include "harness/compare/ssim.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "harness/compare/tiles.h"
 
@@ -18,10 +20,26 @@ cv::Mat rgb_float(const cv::Mat& rgba) {
   return f;
 }
 
-cv::Mat blur(const cv::Mat& m) {
+// Blurs the region of interest of m only. OpenCV reads a ROI's neighbours from the parent
+// matrix (the span grown by the window radius, clamped to the image), so the reflect-101
+// border applies only at the image's own edges, as for the whole frame.
+cv::Mat blur(const cv::Mat& m, const cv::Rect& roi) {
   cv::Mat out;
-  cv::GaussianBlur(m, out, cv::Size(11, 11), 1.5, 1.5, cv::BORDER_REFLECT_101);
+  cv::GaussianBlur(m(roi), out, cv::Size(11, 11), 1.5, 1.5, cv::BORDER_REFLECT_101);
   return out;
+}
+
+// SSIM of n values (interleaved channels) from the blurred moments.
+void ssim_values(const float* __restrict mx, const float* __restrict my,
+                 const float* __restrict xx, const float* __restrict yy,
+                 const float* __restrict xy, int n, float* __restrict s) {
+  for (int k = 0; k < n; ++k) {
+    const float mxy = mx[k] * my[k];
+    const float mx2 = mx[k] * mx[k], my2 = my[k] * my[k];
+    const float num = (2 * mxy + kC1) * (2 * (xy[k] - mxy) + kC2);
+    const float den = (mx2 + my2 + kC1) * ((xx[k] - mx2) + (yy[k] - my2) + kC2);
+    s[k] = num / den;
+  }
 }
 
 }  // namespace
@@ -37,30 +55,21 @@ SsimResult ssim_rgb(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& chang
   // 138 x 74 px of 3-channel float = 120 KiB per temporary.
   for_each_dirty_span(ref.size(), changed, kRadius, 128, [&](cv::Rect inner, cv::Rect outer) {
     const cv::Mat x = rgb_float(ref(outer)), y = rgb_float(sub(outer));
-    const cv::Mat mx = blur(x), my = blur(y);
-    const cv::Mat sxx = blur(x.mul(x)), syy = blur(y.mul(y)), sxy = blur(x.mul(y));
-    const int ox = inner.x - outer.x, oy = inner.y - outer.y;
+    const cv::Rect roi(inner.tl() - outer.tl(), inner.size());
+    const cv::Mat mx = blur(x, roi), my = blur(y, roi);
+    const cv::Mat sxx = blur(x.mul(x), roi), syy = blur(y.mul(y), roi), sxy = blur(x.mul(y), roi);
+    std::vector<float> values(3 * size_t(inner.width));
+    float* v = values.data();
     for (int r = 0; r < inner.height; ++r) {
-      const float* pmx = mx.ptr<float>(oy + r) + 3 * ox;
-      const float* pmy = my.ptr<float>(oy + r) + 3 * ox;
-      const float* pxx = sxx.ptr<float>(oy + r) + 3 * ox;
-      const float* pyy = syy.ptr<float>(oy + r) + 3 * ox;
-      const float* pxy = sxy.ptr<float>(oy + r) + 3 * ox;
+      ssim_values(mx.ptr<float>(r), my.ptr<float>(r), sxx.ptr<float>(r), syy.ptr<float>(r),
+                  sxy.ptr<float>(r), 3 * inner.width, v);
       float* out = want_map ? res.map.ptr<float>(inner.y + r) + inner.x : nullptr;
       double acc[3] = {0, 0, 0};
       for (int i = 0; i < inner.width; ++i) {
-        float lowest = 1.0f;
-        for (int c = 0; c < 3; ++c) {
-          const int k = 3 * i + c;
-          const float mxy = pmx[k] * pmy[k];
-          const float mx2 = pmx[k] * pmx[k], my2 = pmy[k] * pmy[k];
-          const float num = (2 * mxy + kC1) * (2 * (pxy[k] - mxy) + kC2);
-          const float den = (mx2 + my2 + kC1) * ((pxx[k] - mx2) + (pyy[k] - my2) + kC2);
-          const float s = num / den;
-          acc[c] += s;
-          lowest = std::min(lowest, s);
-        }
-        if (out) out[i] = lowest;
+        acc[0] += v[3 * i];
+        acc[1] += v[3 * i + 1];
+        acc[2] += v[3 * i + 2];
+        if (out) out[i] = std::min({v[3 * i], v[3 * i + 1], v[3 * i + 2], 1.0f});
       }
       for (int c = 0; c < 3; ++c) sum[c] += acc[c] - inner.width;
     }
