@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # glgrade run of lab 2's patrat.c with three captures, against a plain `gcc -c` of the same file
-# (system GL headers; glgrade's own small headers for glos.h/glaux.h, without the PCH), measured
+# against the system GL headers (<GL/gl.h> with <GL/glext.h>, <GL/glu.h>; glgrade's small
+# glos.h, windows.h and GL/glaux.h, which the file needs and the system lacks), measured
 # interleaved in one run. Prints medians, the ratio, the time split and peak memory.
 #   bench/run/bench_run.sh [N=15] [BUILD=build]
 set -euo pipefail
@@ -12,11 +13,14 @@ src=$root/reference_labs/lab02/patrat.c
 script=$root/bench/run/patrat3.script.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/inc/GL"
+cp "$root/harness/include/glos.h" "$root/harness/include/windows.h" "$tmp/inc/"
+cp "$root/harness/include/GL/glaux.h" "$tmp/inc/GL/"
 
 now() { date +%s.%N; }
 declare -a gcc_t plain_t boxed_t
 for ((i = 0; i < n; i++)); do
-  t0=$(now); gcc -c -I "$root/harness/include" "$src" -o "$tmp/p.o" -w; t1=$(now)
+  t0=$(now); gcc -c -I "$tmp/inc" "$src" -o "$tmp/p.o" -w; t1=$(now)
   gcc_t+=("$(echo "$t1 - $t0" | bc -l)")
   t0=$(now); "$glgrade" run "$src" --script "$script" --out "$tmp/plain" --no-sandbox 2>/dev/null
   t1=$(now); plain_t+=("$(echo "$t1 - $t0" | bc -l)")
