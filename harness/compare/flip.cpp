@@ -49,7 +49,7 @@ inline float fast_cbrt(float t) {
 
 inline float lab_f(float t) {
   constexpr float d = 6.0f / 29.0f;
-  const float cube = fast_cbrt(t), linear = t / (3 * d * d) + 4.0f / 29.0f;
+  const float cube = fast_cbrt(t), linear = t * (1.0f / (3 * d * d)) + 4.0f / 29.0f;
   return t > d * d * d ? cube : linear;
 }
 
@@ -57,7 +57,8 @@ inline float lab_f(float t) {
 inline void linear_to_hunt(float r, float g, float b, float& L, float& A, float& B) {
   float x, y, z;
   linear_to_xyz(r, g, b, x, y, z);
-  const float fx = lab_f(x / kWx), fy = lab_f(y / kWy), fz = lab_f(z / kWz);
+  const float fx = lab_f(x * (1.0f / kWx)), fy = lab_f(y * (1.0f / kWy)),
+              fz = lab_f(z * (1.0f / kWz));
   L = 116.0f * fy - 16.0f;
   A = 0.01f * L * 500.0f * (fx - fy);
   B = 0.01f * L * 200.0f * (fy - fz);
@@ -194,9 +195,9 @@ Planes to_ycxcz(const cv::Mat& rgba, const std::array<float, 256>& lut) {
     for (int i = 0; i < rgba.cols; ++i) {
       float x, y, z;
       linear_to_xyz(lut[s[4 * i]], lut[s[4 * i + 1]], lut[s[4 * i + 2]], x, y, z);
-      py[i] = 116.0f * (y / kWy) - 16.0f;
-      px[i] = 500.0f * (x / kWx - y / kWy);
-      pz[i] = 200.0f * (y / kWy - z / kWz);
+      py[i] = 116.0f * (y * (1.0f / kWy)) - 16.0f;
+      px[i] = 500.0f * (x * (1.0f / kWx) - y * (1.0f / kWy));
+      pz[i] = 200.0f * (y * (1.0f / kWy) - z * (1.0f / kWz));
     }
   }
   return p;
@@ -247,10 +248,13 @@ Filtered filter_span(const Planes& p, const Kernels& k, const cv::Rect& cols,
   return f;
 }
 
-// Filtered YCxCz -> clamped linear RGB -> Hunt Lab, for one pixel.
+// Filtered YCxCz -> clamped linear RGB -> Hunt Lab, for one pixel. Constant divisors are
+// written as reciprocal products throughout (GCC keeps a true division otherwise, and
+// divisions are the bottleneck of the per-pixel loop); the results move by an ulp at most.
 inline void filtered_to_hunt(float Y, float Cx, float Cz, float& L, float& A, float& B) {
-  const float yy = (Y + 16.0f) / 116.0f;
-  const float x = kWx * (Cx / 500.0f + yy), y = kWy * yy, z = kWz * (yy - Cz / 200.0f);
+  const float yy = (Y + 16.0f) * (1.0f / 116.0f);
+  const float x = kWx * (Cx * (1.0f / 500.0f) + yy), y = kWy * yy,
+              z = kWz * (yy - Cz * (1.0f / 200.0f));
   auto clamp01 = [](float v) { return std::min(1.0f, std::max(0.0f, v)); };
   const float r = clamp01(3.2404542f * x - 1.5371385f * y - 0.4985314f * z);
   const float g = clamp01(-0.9692660f * x + 1.8760108f * y + 0.0415560f * z);
