@@ -36,5 +36,5 @@ target_link_libraries(glgrade-compare PRIVATE glgrade_compare)
 # The per-pixel loops of the metrics are written branch-free to vectorise; -O3 lets GCC do it.
 # No code here reads errno or floating-point exception flags, so sqrt may be a plain
 # instruction and both arms of a select may be computed.
-set_source_files_properties(flip.cpp ssim.cpp deviation.cpp
+set_source_files_properties(flip.cpp ssim.cpp deviation.cpp shape.cpp
                             PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")

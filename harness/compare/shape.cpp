@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
 #include <vector>
@@ -35,16 +38,49 @@ std::array<int, 3> detect_background(const cv::Mat& rgba) {
 cv::Mat foreground_mask(const cv::Mat& rgba, const std::array<int, 3>& bg, int threshold,
                         const cv::Mat& care) {
   cv::Mat fg(rgba.size(), CV_8U);
+  // A channel is far from the background when it lies outside [bg - t, bg + t]; alpha never
+  // counts (its bounds are [0, 255]).
+  uint8_t lo[4], hi[4];
+  for (int c = 0; c < 3; ++c) {
+    lo[c] = uint8_t(std::clamp(bg[c] - threshold, 0, 255));
+    hi[c] = uint8_t(std::clamp(bg[c] + threshold, 0, 255));
+  }
+  lo[3] = 0;
+  hi[3] = 255;
+#ifdef __SSE2__
+  uint32_t lo32, hi32;
+  std::memcpy(&lo32, lo, 4);
+  std::memcpy(&hi32, hi, 4);
+  const __m128i vlo = _mm_set1_epi32(int(lo32)), vhi = _mm_set1_epi32(int(hi32));
+#endif
   for (int y = 0; y < rgba.rows; ++y) {
     const uint8_t* p = rgba.ptr<uint8_t>(y);
-    const uint8_t* m = care.empty() ? nullptr : care.ptr<uint8_t>(y);
     uint8_t* o = fg.ptr<uint8_t>(y);
-    for (int x = 0; x < rgba.cols; ++x, p += 4) {
-      const int d =
-          std::max({std::abs(p[0] - bg[0]), std::abs(p[1] - bg[1]), std::abs(p[2] - bg[2])});
-      o[x] = (d > threshold && (!m || m[x])) ? 255 : 0;
+    int x = 0;
+#ifdef __SSE2__
+    // 16 pixels at a time: saturating differences are non-zero exactly where a byte leaves
+    // its bounds, then each pixel's word collapses to one byte.
+    const __m128i zero = _mm_setzero_si128();
+    for (; x + 16 <= rgba.cols; x += 16) {
+      __m128i w[4];
+      for (int k = 0; k < 4; ++k) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + 4 * x + 16 * k));
+        const __m128i out = _mm_or_si128(_mm_subs_epu8(v, vhi), _mm_subs_epu8(vlo, v));
+        w[k] = _mm_cmpeq_epi32(out, zero);  // all ones where the pixel is background
+      }
+      const __m128i bytes =
+          _mm_packs_epi16(_mm_packs_epi32(w[0], w[1]), _mm_packs_epi32(w[2], w[3]));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(o + x), _mm_andnot_si128(bytes, _mm_set1_epi8(-1)));
+    }
+#endif
+    for (; x < rgba.cols; ++x) {
+      const uint8_t* q = p + 4 * x;
+      bool far = false;
+      for (int c = 0; c < 3; ++c) far |= q[c] < lo[c] || q[c] > hi[c];
+      o[x] = far ? 255 : 0;
     }
   }
+  if (!care.empty()) cv::bitwise_and(fg, care != 0, fg);
   return fg;
 }
 
@@ -66,20 +102,44 @@ cv::Mat unshift(const cv::Mat& image, int dx, int dy, const cv::Scalar& fill) {
 
 namespace {
 
+// Bytes that differ between a and b, and non-zero bytes of a; plain loops that vectorise.
+int count_different(const uint8_t* a, const uint8_t* b, int n) {
+  int c = 0;
+  for (int i = 0; i < n; ++i) c += a[i] != b[i];
+  return c;
+}
+
+int count_set(const uint8_t* a, int n) {
+  int c = 0;
+  for (int i = 0; i < n; ++i) c += a[i] != 0;
+  return c;
+}
+
 // Pixels where fg_ref(p) != fg_sub(p + d), counted over the union of both foregrounds.
+// sub_total: foreground pixels of fg_sub in box_sub. Counted in place, without shifted copies:
+// the hill-climb below scores a few dozen shifts.
 int64_t disagreement(const cv::Mat& fg_ref, const cv::Mat& fg_sub, const cv::Rect& box_ref,
-                     const cv::Rect& box_sub, cv::Point d) {
+                     const cv::Rect& box_sub, cv::Point d, int64_t sub_total) {
   const cv::Rect all(0, 0, fg_ref.cols, fg_ref.rows);
   const cv::Rect u = (box_ref | (box_sub - d)) & all;
   if (u.area() == 0) return 0;
-  cv::Mat moved = cv::Mat::zeros(u.size(), CV_8U);
-  const cv::Rect src = (u + d) & all;
-  if (src.area() > 0) fg_sub(src).copyTo(moved(src - d - u.tl()));
-  cv::Mat x;
-  cv::bitwise_xor(fg_ref(u), moved, x);
+  // Columns of u whose shifted position lies in the frame; elsewhere the shifted mask is 0.
+  const int x0 = std::max(u.x, -d.x), x1 = std::min(u.x + u.width, fg_ref.cols - d.x);
+  int64_t differ = 0, kept = 0;
+  for (int y = u.y; y < u.y + u.height; ++y) {
+    const uint8_t* a = fg_ref.ptr<uint8_t>(y);
+    const int sy = y + d.y;
+    if (sy < 0 || sy >= fg_sub.rows || x1 <= x0) {
+      differ += count_set(a + u.x, u.width);
+      continue;
+    }
+    const uint8_t* b = fg_sub.ptr<uint8_t>(sy) + d.x;
+    differ += count_set(a + u.x, x0 - u.x) + count_different(a + x0, b + x0, x1 - x0) +
+              count_set(a + x1, u.x + u.width - x1);
+    kept += count_set(b + x0, x1 - x0);
+  }
   // Submitted foreground that the shift pushes out of the frame still disagrees.
-  const int64_t lost = cv::countNonZero(fg_sub(box_sub)) - cv::countNonZero(moved);
-  return cv::countNonZero(x) + lost;
+  return differ + (sub_total - kept);
 }
 
 }  // namespace
@@ -87,7 +147,8 @@ int64_t disagreement(const cv::Mat& fg_ref, const cv::Mat& fg_sub, const cv::Rec
 Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_offset) {
   Offset best;
   const cv::Rect box_ref = cv::boundingRect(fg_ref), box_sub = cv::boundingRect(fg_sub);
-  best.disagreement_at_zero = disagreement(fg_ref, fg_sub, box_ref, box_sub, {0, 0});
+  const int64_t sub_total = box_sub.area() ? cv::countNonZero(fg_sub(box_sub)) : 0;
+  best.disagreement_at_zero = disagreement(fg_ref, fg_sub, box_ref, box_sub, {0, 0}, sub_total);
   best.disagreement_at_offset = best.disagreement_at_zero;
   if (max_offset == 0 || box_ref.area() == 0 || box_sub.area() == 0 ||
       best.disagreement_at_zero == 0) {
@@ -114,7 +175,7 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
   const int limit = max_offset + 2;
   auto score = [&](cv::Point d) {
     if (std::abs(d.x) > limit || std::abs(d.y) > limit) return INT64_MAX;
-    return disagreement(fg_ref, fg_sub, box_ref, box_sub, d);
+    return disagreement(fg_ref, fg_sub, box_ref, box_sub, d, sub_total);
   };
   auto consider = [&](cv::Point d, int64_t cost) {
     const bool closer = std::abs(d.x) + std::abs(d.y) < std::abs(best.dx) + std::abs(best.dy);
