@@ -93,10 +93,21 @@ double iou(const cv::Mat& a, const cv::Mat& b) {
 }
 
 cv::Mat unshift(const cv::Mat& image, int dx, int dy, const cv::Scalar& fill) {
-  cv::Mat out(image.size(), image.type(), fill);
+  cv::Mat out(image.size(), image.type());
   const cv::Rect all(0, 0, image.cols, image.rows);
   const cv::Rect src = all & cv::Rect(dx, dy, image.cols, image.rows);
-  if (src.area() > 0) image(src).copyTo(out(src - cv::Point(dx, dy)));
+  if (src.area() == 0) {
+    out.setTo(fill);
+    return out;
+  }
+  const cv::Rect dst = src - cv::Point(dx, dy);
+  image(src).copyTo(out(dst));
+  // Fill only the uncovered strips: above, below, left and right of dst.
+  const int bottom = dst.y + dst.height, right = dst.x + dst.width;
+  out(cv::Rect(0, 0, out.cols, dst.y)).setTo(fill);
+  out(cv::Rect(0, bottom, out.cols, out.rows - bottom)).setTo(fill);
+  out(cv::Rect(0, dst.y, dst.x, dst.height)).setTo(fill);
+  out(cv::Rect(right, dst.y, out.cols - right, dst.height)).setTo(fill);
   return out;
 }
 
@@ -142,6 +153,30 @@ int64_t disagreement(const cv::Mat& fg_ref, const cv::Mat& fg_sub, const cv::Rec
   return differ + (sub_total - kept);
 }
 
+struct Centroid {
+  double x, y;
+};
+
+// Centroid of a binary mask's non-zero pixels inside box (which holds all of them). Integer
+// sums, so exactly what cv::moments(mask, true) gives, without its higher-order terms.
+Centroid centroid(const cv::Mat& mask, const cv::Rect& box) {
+  int64_t n = 0, sx = 0, sy = 0;
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const uint8_t* p = mask.ptr<uint8_t>(y);
+    int count = 0;
+    int64_t xs = 0;
+    for (int x = box.x; x < box.x + box.width; ++x) {
+      const int on = p[x] != 0;
+      count += on;
+      xs += on * x;
+    }
+    n += count;
+    sx += xs;
+    sy += int64_t(count) * y;
+  }
+  return {double(sx) / double(n), double(sy) / double(n)};
+}
+
 }  // namespace
 
 Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_offset) {
@@ -157,9 +192,8 @@ Offset estimate_offset(const cv::Mat& fg_ref, const cv::Mat& fg_sub, int max_off
   // Coarse guesses: phase correlation of downsampled masks, and the centroid displacement
   // (robust when the drawing is small against an empty frame).
   std::vector<cv::Point> guesses;
-  const cv::Moments mr = cv::moments(fg_ref, true), ms = cv::moments(fg_sub, true);
-  guesses.emplace_back(cvRound(ms.m10 / ms.m00 - mr.m10 / mr.m00),
-                       cvRound(ms.m01 / ms.m00 - mr.m01 / mr.m00));
+  const Centroid cr = centroid(fg_ref, box_ref), cs = centroid(fg_sub, box_sub);
+  guesses.emplace_back(cvRound(cs.x - cr.x), cvRound(cs.y - cr.y));
   if (fg_ref.cols >= 32 && fg_ref.rows >= 32) {
     const int f = (fg_ref.cols >= 256 && fg_ref.rows >= 256) ? 4 : 1;
     cv::Mat a, b, af, bf;
