@@ -38,3 +38,12 @@ target_link_libraries(glgrade-compare PRIVATE glgrade_compare)
 # instruction and both arms of a select may be computed.
 set_source_files_properties(flip.cpp ssim.cpp deviation.cpp shape.cpp
                             PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fno-trapping-math")
+# FLIP's per-pixel loop again for AVX2, picked at run time by the CPU (flip_pixel.h). Without
+# -fno-thread-jumps GCC 12 turns its selects back into branches there and vectorises nothing.
+# No FMA: contraction may round the two images' identical computations differently.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(glgrade_compare_core PRIVATE flip_avx2.cpp)
+  set_source_files_properties(flip_avx2.cpp PROPERTIES COMPILE_OPTIONS
+                              "-O3;-fno-math-errno;-fno-trapping-math;-mavx2;-fno-thread-jumps")
+  set_source_files_properties(flip.cpp PROPERTIES COMPILE_DEFINITIONS GLGRADE_FLIP_AVX2)
+endif()

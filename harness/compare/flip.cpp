@@ -6,15 +6,13 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "harness/compare/flip_pixel.h"
 #include "harness/compare/tiles.h"
 
 namespace glgrade::compare {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-// Reference white used by FLIP (D65, Y = 1).
-constexpr float kWx = 0.950428545f, kWy = 1.0f, kWz = 1.088900371f;
-constexpr float kQc = 0.7f, kPc = 0.4f, kPt = 0.95f;  // colour pipeline (paper, Sec. 4.1)
 constexpr float kFeatureWidth = 0.082f;               // degrees (Sec. 4.2)
 
 // Sum of Gaussians CSF per opponent channel (Y, Cx, Cz), from the paper's Table 1.
@@ -24,85 +22,25 @@ struct Csf {
 constexpr std::array<Csf, 3> kCsf{
     {{1.0f, 0.0047f, 0.0f, 1e-5f}, {1.0f, 0.0053f, 0.0f, 1e-5f}, {34.1f, 0.04f, 13.5f, 0.025f}}};
 
-inline float srgb_to_linear(float c) {
-  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+using FlipRow = void (*)(const float*, const float*, const float*, const float*, const float*,
+                         const float*, const float*, const float*, const float*, const float*,
+                         const float*, const float*, const float*, const float*, int, float,
+                         float*);
+
+void flip_row_baseline(const float* ry, const float* rx, const float* rz, const float* sy,
+                       const float* sx, const float* sz, const float* rex, const float* rey,
+                       const float* rpx, const float* rpy, const float* sex, const float* sey,
+                       const float* spx, const float* spy, int n, float cmax, float* err) {
+  flip_row_body(ry, rx, rz, sy, sx, sz, rex, rey, rpx, rpy, sex, sey, spx, spy, n, cmax, err);
 }
 
-inline void linear_to_xyz(float r, float g, float b, float& x, float& y, float& z) {
-  x = 0.4124564f * r + 0.3575761f * g + 0.1804375f * b;
-  y = 0.2126729f * r + 0.7151522f * g + 0.0721750f * b;
-  z = 0.0193339f * r + 0.1191920f * g + 0.9503041f * b;
-}
-
-// Cube root for t in [0, 2]: exponent-thirding guess plus two Newton steps, ~1e-5 relative,
-// far below what the 8-bit inputs resolve.
-inline float fast_cbrt(float t) {
-  t = std::max(t, 1e-30f);  // keeps every vector lane finite; lab_f discards small-t lanes
-  uint32_t i;
-  std::memcpy(&i, &t, 4);
-  i = i / 3 + 709921077u;
-  float y;
-  std::memcpy(&y, &i, 4);
-  for (int k = 0; k < 2; ++k) y = (2.0f * y + t / (y * y)) * (1.0f / 3.0f);
-  return y;
-}
-
-inline float lab_f(float t) {
-  constexpr float d = 6.0f / 29.0f;
-  const float cube = fast_cbrt(t), linear = t * (1.0f / (3 * d * d)) + 4.0f / 29.0f;
-  return t > d * d * d ? cube : linear;
-}
-
-// Linear RGB -> Hunt-adjusted CIELab (L, 0.01 L a, 0.01 L b).
-inline void linear_to_hunt(float r, float g, float b, float& L, float& A, float& B) {
-  float x, y, z;
-  linear_to_xyz(r, g, b, x, y, z);
-  const float fx = lab_f(x * (1.0f / kWx)), fy = lab_f(y * (1.0f / kWy)),
-              fz = lab_f(z * (1.0f / kWz));
-  L = 116.0f * fy - 16.0f;
-  A = 0.01f * L * 500.0f * (fx - fy);
-  B = 0.01f * L * 200.0f * (fy - fz);
-}
-
-// x^p for x >= 0 as exp2(p log2 x), branch-free so the per-pixel loops vectorise (libm's powf
-// does not). log2 by the atanh series on a mantissa in [sqrt(1/2), sqrt(2)), exp2 by a
-// degree-6 Taylor polynomial around 1/2: both ~1e-7 relative.
-inline float fast_log2(float x) {
-  uint32_t i;
-  std::memcpy(&i, &x, 4);
-  int e = int(i >> 23) - 127;
-  i = (i & 0x007FFFFFu) | 0x3F800000u;  // mantissa in [1, 2)
-  float m;
-  std::memcpy(&m, &i, 4);
-  const bool high = m > 1.41421356f;
-  m = high ? m * 0.5f : m;
-  e = high ? e + 1 : e;
-  const float t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
-  const float series = t * (2.0f + t2 * (2.0f / 3 + t2 * (2.0f / 5 + t2 * (2.0f / 7))));
-  return float(e) + series * 1.44269504f;
-}
-
-inline float fast_exp2(float y) {
-  y = std::max(y, -126.0f);
-  const float t = float(int(y));
-  const float n = y < t ? t - 1.0f : t;  // floor without SSE4.1's roundps
-  const float g = (y - n - 0.5f) * 0.69314718f;
-  const float p =
-      1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6 +
-                                          g * (1.0f / 24 + g * (1.0f / 120 + g * (1.0f / 720))))));
-  const uint32_t bits = uint32_t(int(n) + 127) << 23;
-  float scale;
-  std::memcpy(&scale, &bits, 4);
-  return scale * p * 1.41421356f;
-}
-
-inline float fast_pow(float x, float p) {
-  const float r = fast_exp2(p * fast_log2(std::max(x, 1e-30f)));
-  return x > 0.0f ? r : 0.0f;
-}
-
-inline float hyab(float l1, float a1, float b1, float l2, float a2, float b2) {
-  return std::abs(l1 - l2) + std::sqrt((a1 - a2) * (a1 - a2) + (b1 - b2) * (b1 - b2));
+// The AVX2 build where the CPU has it: twice the lanes, the same operations in the same order.
+FlipRow pick_flip_row() {
+#ifdef GLGRADE_FLIP_AVX2
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx2")) return flip_row_avx2;
+#endif
+  return flip_row_baseline;
 }
 
 struct Kernels {
@@ -248,47 +186,6 @@ Filtered filter_span(const Planes& p, const Kernels& k, const cv::Rect& cols,
   return f;
 }
 
-// Filtered YCxCz -> clamped linear RGB -> Hunt Lab, for one pixel. Constant divisors are
-// written as reciprocal products throughout (GCC keeps a true division otherwise, and
-// divisions are the bottleneck of the per-pixel loop); the results move by an ulp at most.
-inline void filtered_to_hunt(float Y, float Cx, float Cz, float& L, float& A, float& B) {
-  const float yy = (Y + 16.0f) * (1.0f / 116.0f);
-  const float x = kWx * (Cx * (1.0f / 500.0f) + yy), y = kWy * yy,
-              z = kWz * (yy - Cz * (1.0f / 200.0f));
-  auto clamp01 = [](float v) { return std::min(1.0f, std::max(0.0f, v)); };
-  const float r = clamp01(3.2404542f * x - 1.5371385f * y - 0.4985314f * z);
-  const float g = clamp01(-0.9692660f * x + 1.8760108f * y + 0.0415560f * z);
-  const float b = clamp01(0.0556434f * x - 0.2040259f * y + 1.0572252f * z);
-  linear_to_hunt(r, g, b, L, A, B);
-}
-
-// Error of n pixels from the filtered planes of both images. Branch-free and restrict-qualified
-// so it vectorises; far pixels are zeroed by the caller.
-void flip_row(const float* __restrict ry, const float* __restrict rx, const float* __restrict rz,
-              const float* __restrict sy, const float* __restrict sx, const float* __restrict sz,
-              const float* __restrict rex, const float* __restrict rey,
-              const float* __restrict rpx, const float* __restrict rpy,
-              const float* __restrict sex, const float* __restrict sey,
-              const float* __restrict spx, const float* __restrict spy, int n, float cmax,
-              float* __restrict err) {
-  const float kn = kPc * cmax, low_gain = kPt / kn, high_gain = (1 - kPt) / (cmax - kn);
-  for (int i = 0; i < n; ++i) {
-    float l1, a1, b1, l2, a2, b2;
-    filtered_to_hunt(ry[i], rx[i], rz[i], l1, a1, b1);
-    filtered_to_hunt(sy[i], sx[i], sz[i], l2, a2, b2);
-    const float e = fast_pow(hyab(l1, a1, b1, l2, a2, b2), kQc);
-    const float low = e * low_gain, high = kPt + (e - kn) * high_gain;
-    const float colour = std::min(e < kn ? low : high, 1.0f);
-    const float re = std::sqrt(rex[i] * rex[i] + rey[i] * rey[i]),
-                se = std::sqrt(sex[i] * sex[i] + sey[i] * sey[i]);
-    const float rp = std::sqrt(rpx[i] * rpx[i] + rpy[i] * rpy[i]),
-                sp = std::sqrt(spx[i] * spx[i] + spy[i] * spy[i]);
-    const float de = std::abs(re - se), dp = std::abs(rp - sp);
-    const float feature = std::min(std::sqrt(std::max(de, dp) * float(M_SQRT1_2)), 1.0f);
-    err[i] = fast_pow(colour, 1.0f - feature);
-  }
-}
-
 }  // namespace
 
 FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv::Mat& changed,
@@ -300,6 +197,7 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
   std::array<float, 256> lut;
   for (int i = 0; i < 256; ++i) lut[i] = srgb_to_linear(i / 255.0f);
   const Kernels k = make_kernels(ppd);
+  static const FlipRow flip_row = pick_flip_row();
   // Pixels farther than the widest kernel radius from any change have error exactly 0; inside
   // a dirty tile most pixels are such, so the per-pixel colour maths is skipped for them.
   cv::Mat near;
