@@ -27,6 +27,11 @@ using FlipRow = void (*)(const float*, const float*, const float*, const float*,
                          const float*, const float*, const float*, const float*, int, float,
                          float*);
 
+void ycxcz_row_baseline(const uint8_t* rgba, int n, const float* lut, float* y, float* cx,
+                        float* cz) {
+  ycxcz_row_body(rgba, n, lut, y, cx, cz);
+}
+
 void flip_row_baseline(const float* ry, const float* rx, const float* rz, const float* sy,
                        const float* sx, const float* sz, const float* rex, const float* rey,
                        const float* rpx, const float* rpy, const float* sex, const float* sey,
@@ -35,13 +40,19 @@ void flip_row_baseline(const float* ry, const float* rx, const float* rz, const 
 }
 
 // The AVX2 build where the CPU has it: twice the lanes, the same operations in the same order.
-FlipRow pick_flip_row() {
+bool have_avx2() {
 #ifdef GLGRADE_FLIP_AVX2
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2")) return flip_row_avx2;
+  return __builtin_cpu_supports("avx2");
+#else
+  return false;
 #endif
-  return flip_row_baseline;
 }
+
+FlipRow pick_flip_row() { return have_avx2() ? flip_row_avx2 : flip_row_baseline; }
+
+using YcxczRow = void (*)(const uint8_t*, int, const float*, float*, float*, float*);
+YcxczRow pick_ycxcz_row() { return have_avx2() ? ycxcz_row_avx2 : ycxcz_row_baseline; }
 
 struct Kernels {
   // Colour: channel c is the sum over its terms of weight * separable(g, g).
@@ -125,18 +136,13 @@ struct Planes {
 };
 
 Planes to_ycxcz(const cv::Mat& rgba, const std::array<float, 256>& lut) {
+  static const YcxczRow ycxcz_row = pick_ycxcz_row();
   Planes p{cv::Mat(rgba.size(), CV_32F), cv::Mat(rgba.size(), CV_32F),
            cv::Mat(rgba.size(), CV_32F)};
   for (int r = 0; r < rgba.rows; ++r) {
     const uint8_t* s = rgba.ptr<uint8_t>(r);
     float *py = p.y.ptr<float>(r), *px = p.cx.ptr<float>(r), *pz = p.cz.ptr<float>(r);
-    for (int i = 0; i < rgba.cols; ++i) {
-      float x, y, z;
-      linear_to_xyz(lut[s[4 * i]], lut[s[4 * i + 1]], lut[s[4 * i + 2]], x, y, z);
-      py[i] = 116.0f * (y * (1.0f / kWy)) - 16.0f;
-      px[i] = 500.0f * (x * (1.0f / kWx) - y * (1.0f / kWy));
-      pz[i] = 200.0f * (y * (1.0f / kWy) - z * (1.0f / kWz));
-    }
+    ycxcz_row(s, rgba.cols, lut.data(), py, px, pz);
   }
   return p;
 }

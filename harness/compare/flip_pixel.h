@@ -111,6 +111,19 @@ inline void filtered_to_hunt(float Y, float Cx, float Cz, float& L, float& A, fl
   linear_to_hunt(r, g, b, L, A, B);
 }
 
+// sRGB8 RGBA -> YCxCz for n pixels; lut: sRGB byte -> linear. With AVX2 the lookups become
+// gathers and the whole loop vectorises.
+inline void ycxcz_row_body(const uint8_t* __restrict s, int n, const float* __restrict lut,
+                           float* __restrict py, float* __restrict px, float* __restrict pz) {
+  for (int i = 0; i < n; ++i) {
+    float x, y, z;
+    linear_to_xyz(lut[s[4 * i]], lut[s[4 * i + 1]], lut[s[4 * i + 2]], x, y, z);
+    py[i] = 116.0f * (y * (1.0f / kWy)) - 16.0f;
+    px[i] = 500.0f * (x * (1.0f / kWx) - y * (1.0f / kWy));
+    pz[i] = 200.0f * (y * (1.0f / kWy) - z * (1.0f / kWz));
+  }
+}
+
 // Error of n pixels from the filtered planes of both images. Branch-free and restrict-qualified
 // so it vectorises; far pixels are zeroed by the caller.
 inline void flip_row_body(const float* __restrict ry, const float* __restrict rx, const float* __restrict rz,
@@ -141,10 +154,13 @@ inline void flip_row_body(const float* __restrict ry, const float* __restrict rx
 
 }  // namespace
 
-// The AVX2 build of flip_row_body (flip_avx2.cpp); call only when the CPU has AVX2.
+// The AVX2 builds of flip_row_body and ycxcz_row_body (flip_avx2.cpp); call them only when
+// the CPU has AVX2.
 void flip_row_avx2(const float* ry, const float* rx, const float* rz, const float* sy,
                    const float* sx, const float* sz, const float* rex, const float* rey,
                    const float* rpx, const float* rpy, const float* sex, const float* sey,
                    const float* spx, const float* spy, int n, float cmax, float* err);
+
+void ycxcz_row_avx2(const uint8_t* rgba, int n, const float* lut, float* y, float* cx, float* cz);
 
 }  // namespace glgrade::compare
