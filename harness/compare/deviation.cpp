@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace glgrade::compare {
 namespace {
@@ -49,6 +52,9 @@ DeviationResult deviation_compare(const cv::Mat& ref, const cv::Mat& sub,
   out.changed = cv::Mat::zeros(ref.size(), CV_8U);
   const uint32_t lanes = compare_alpha ? 0xFFFFFFFFu : 0x00FFFFFFu;  // little-endian RGBA
   const Closeness close{threshold, compare_alpha ? 4 : 3};
+#ifdef __SSE2__
+  const __m128i lane_mask = _mm_set1_epi32(int(lanes));
+#endif
   for (int y = 0; y < ref.rows; ++y) {
     const uint8_t* a = ref.ptr<uint8_t>(y);
     const uint8_t* b = sub.ptr<uint8_t>(y);
@@ -56,7 +62,19 @@ DeviationResult deviation_compare(const cv::Mat& ref, const cv::Mat& sub,
     uint8_t* err = out.error.ptr<uint8_t>(y);
     uint8_t* chg = out.changed.ptr<uint8_t>(y);
     for (int x = 0; x < ref.cols; ++x) {
-      // Most pixels of two renders of the same scene are bit-identical: one word compare.
+#ifdef __SSE2__
+      // Most pixels of two renders of the same scene are bit-identical: skip 4 at a time.
+      if ((x & 3) == 0 && x + 4 <= ref.cols) {
+        const __m128i va = _mm_loadu_si128(reinterpret_cast<const __m128i*>(a + 4 * x));
+        const __m128i vb = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + 4 * x));
+        const __m128i diff = _mm_and_si128(_mm_xor_si128(va, vb), lane_mask);
+        if (_mm_movemask_epi8(_mm_cmpeq_epi8(diff, _mm_setzero_si128())) == 0xFFFF) {
+          x += 3;
+          continue;
+        }
+      }
+#endif
+      // Otherwise one word compare per pixel.
       if (((load(a + 4 * x) ^ load(b + 4 * x)) & lanes) == 0) continue;
       if (m && m[x] == 0) continue;
       chg[x] = 255;
