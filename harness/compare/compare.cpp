@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -58,6 +59,19 @@ constexpr double kMirrorGain = 0.1;    // mirrored overlap must beat the direct 
 constexpr double kScaleDeviation = 0.05;
 constexpr double kClassShare = 0.2;  // share of mismatched pixels a finding must explain
 
+inline uint64_t load64(const uint8_t* p) {
+  uint64_t v;
+  std::memcpy(&v, p, 8);
+  return v;
+}
+
+// True when the 8 RGBA pixels at a and b agree in R, G and B.
+inline bool same_rgb8(const uint8_t* a, const uint8_t* b) {
+  uint64_t diff = 0;
+  for (int i = 0; i < 32; i += 8) diff |= load64(a + i) ^ load64(b + i);
+  return (diff & 0x00FFFFFF00FFFFFFull) == 0;
+}
+
 // Care mask: 255 = compared. Empty when nothing is ignored.
 cv::Mat build_care(const cv::Size size, const Settings& s, const cv::Mat& mask) {
   if (s.ignore.empty() && mask.empty()) return {};
@@ -105,6 +119,10 @@ Pair measure_pair(const cv::Mat& ref, const cv::Mat& sub, const cv::Mat& care, c
       const uint8_t *e = p.dev.error.ptr<uint8_t>(y), *a = p.fg_ref.ptr<uint8_t>(y),
                     *b = p.fg_sub.ptr<uint8_t>(y);
       for (int x = 0; x < ref.cols; ++x) {
+        if ((x & 7) == 0 && x + 8 <= ref.cols && load64(e + x) == 0) {  // most pixels pass
+          x += 7;
+          continue;
+        }
         if (!e[x]) continue;
         if (a[x] && !b[x])
           ++p.missing;
@@ -131,6 +149,17 @@ void measure_colour(const cv::Mat& ref, const cv::Mat& sub, const Pair& p, Resul
     const uint8_t *fa = p.fg_ref.ptr<uint8_t>(y), *fb = p.fg_sub.ptr<uint8_t>(y),
                   *e = p.dev.error.ptr<uint8_t>(y);
     for (int x = 0; x < ref.cols; ++x, a += 4, b += 4) {
+      // Eight pixels at a time where none is common foreground, or all have equal colours.
+      if ((x & 7) == 0 && x + 8 <= ref.cols) {
+        const uint64_t both = load64(fa + x) & load64(fb + x);
+        if (both == 0 || same_rgb8(a, b)) {
+          for (int i = 0; i < 8; ++i) n += (fa[x + i] && fb[x + i]);
+          x += 7;
+          a += 28;
+          b += 28;
+          continue;
+        }
+      }
       if (!fa[x] || !fb[x]) continue;
       ++n;
       const uint32_t ka = a[0] | a[1] << 8 | a[2] << 16, kb = b[0] | b[1] << 8 | b[2] << 16;
