@@ -205,12 +205,11 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
   const Kernels k = make_kernels(ppd);
   static const FlipRow flip_row = pick_flip_row();
   // Pixels farther than the widest kernel radius from any change have error exactly 0; inside
-  // a dirty tile most pixels are such, so the per-pixel colour maths is skipped for them.
-  cv::Mat near;
-  if (!changed.empty()) {
-    const int d = 2 * k.margin + 1;
-    cv::dilate(changed, near, cv::getStructuringElement(cv::MORPH_RECT, {d, d}));
-  }
+  // a dirty tile most pixels are such, so the per-pixel colour maths is skipped for them. The
+  // mask of pixels near a change is dilated per span (a ROI of `changed`, whose neighbours
+  // OpenCV reads from the whole mask), not over the frame.
+  const cv::Mat near_element = cv::getStructuringElement(
+      cv::MORPH_RECT, {2 * k.margin + 1, 2 * k.margin + 1});
   // Weighted percentiles from a fine histogram: sorting every error would cost more than FLIP.
   constexpr int kBins = 4096;
   std::vector<double> weight(kBins, 0.0);
@@ -222,6 +221,8 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
     const int ox = inner.x - outer.x, oy = inner.y - outer.y;
     const cv::Rect cols(ox, 0, inner.width, outer.height), rows(0, oy, inner.width, inner.height);
     const Filtered fr = filter_span(pr, k, cols, rows), fs = filter_span(ps, k, cols, rows);
+    cv::Mat near;
+    if (!changed.empty()) cv::dilate(changed(inner), near, near_element);
     std::vector<float> err_row(inner.width);
     float* err = err_row.data();
     for (int r = 0; r < inner.height; ++r) {
@@ -232,7 +233,7 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
                   *p_rpx = fr.px.ptr<float>(r), *p_rpy = fr.py.ptr<float>(r);
       const float *p_sex = fs.ex.ptr<float>(r), *p_sey = fs.ey.ptr<float>(r),
                   *p_spx = fs.px.ptr<float>(r), *p_spy = fs.py.ptr<float>(r);
-      const uint8_t* keep = near.empty() ? nullptr : near.ptr<uint8_t>(inner.y + r) + inner.x;
+      const uint8_t* keep = near.empty() ? nullptr : near.ptr<uint8_t>(r);
       // Only the stretch of the row near a change can have an error; elsewhere it is 0.
       int lo = 0, hi = inner.width;
       if (keep) {

@@ -85,11 +85,21 @@ cv::Mat foreground_mask(const cv::Mat& rgba, const std::array<int, 3>& bg, int t
 }
 
 double iou(const cv::Mat& a, const cv::Mat& b) {
-  cv::Mat both, any;
-  cv::bitwise_and(a, b, both);
-  cv::bitwise_or(a, b, any);
-  const int u = cv::countNonZero(any);
-  return u == 0 ? 1.0 : double(cv::countNonZero(both)) / u;
+  CV_Assert(a.type() == CV_8U && b.type() == CV_8U && a.size() == b.size());
+  // Counted in place: two frame-sized temporaries would page-fault on every call when glibc
+  // returns them to the kernel.
+  int64_t both = 0, any = 0;
+  for (int y = 0; y < a.rows; ++y) {
+    const uint8_t *p = a.ptr<uint8_t>(y), *q = b.ptr<uint8_t>(y);
+    int row_both = 0, row_any = 0;
+    for (int x = 0; x < a.cols; ++x) {
+      row_both += (p[x] & q[x]) != 0;
+      row_any += (p[x] | q[x]) != 0;
+    }
+    both += row_both;
+    any += row_any;
+  }
+  return any == 0 ? 1.0 : double(both) / double(any);
 }
 
 cv::Mat unshift(const cv::Mat& image, int dx, int dy, const cv::Scalar& fill) {
