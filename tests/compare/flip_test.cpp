@@ -59,6 +59,25 @@ TEST(Flip, TiledPathEqualsWholeImage) {
   EXPECT_NEAR(cv::norm(full.map, tiled.map, cv::NORM_INF), 0.0, 1e-6);
 }
 
+TEST(Flip, TiledPathEqualsWholeImageAtSpanAndFrameEdges) {
+  // Changes touching the frame's corner and edges, and single pixels just either side of a
+  // 32x64 tile corner: each span filters only its own pixels, reading neighbours (and the
+  // replicate border) as the whole frame would.
+  const cv::Mat a = synth::frame();
+  cv::Mat b = a.clone();
+  const cv::Scalar white(255, 255, 255, 255);
+  b(cv::Rect(0, 0, 3, 3)).setTo(white);
+  b(cv::Rect(a.cols - 2, 70, 2, 9)).setTo(white);
+  b(cv::Rect(40, a.rows - 1, 7, 1)).setTo(white);
+  b.at<cv::Vec4b>(63, 95) = {0, 0, 0, 255};
+  b.at<cv::Vec4b>(64, 96) = {255, 0, 255, 255};
+  const cv::Mat changed = deviation_compare(a, b, {0, 0, 0, 0}, 0, false, {}).changed;
+  const FlipResult full = flip_ldr(a, b, 67), tiled = flip_ldr(a, b, 67, changed);
+  EXPECT_GT(full.mean, 0.0);
+  EXPECT_NEAR(cv::norm(full.map, tiled.map, cv::NORM_INF), 0.0, 1e-6);
+  EXPECT_NEAR(full.mean, tiled.mean, 1e-9);
+}
+
 TEST(Flip, WeightedPercentilesAreOrderedAndBounded) {
   const cv::Mat a = synth::frame();
   cv::Mat b = a.clone();

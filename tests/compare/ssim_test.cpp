@@ -61,6 +61,24 @@ TEST(Ssim, IdenticalImagesScoreExactlyOne) {
   EXPECT_EQ(ssim_rgb(a, a, none).mean, 1.0);
 }
 
+TEST(Ssim, TiledMapEqualsWholeFrameAtSpanAndFrameEdges) {
+  // As for FLIP: each span blurs only its own pixels, with the reflect-101 border only at the
+  // frame's edges.
+  const cv::Mat a = synth::frame();
+  cv::Mat b = a.clone();
+  const cv::Scalar white(255, 255, 255, 255);
+  b(cv::Rect(0, 0, 3, 3)).setTo(white);
+  b(cv::Rect(a.cols - 2, 70, 2, 9)).setTo(white);
+  b(cv::Rect(40, a.rows - 1, 7, 1)).setTo(white);
+  b.at<cv::Vec4b>(63, 95) = {0, 0, 0, 255};
+  b.at<cv::Vec4b>(64, 96) = {255, 0, 255, 255};
+  const cv::Mat changed = deviation_compare(a, b, {0, 0, 0, 0}, 0, false, {}).changed;
+  const SsimResult full = ssim_rgb(a, b, {}, true), tiled = ssim_rgb(a, b, changed, true);
+  EXPECT_LT(full.mean, 1.0);
+  EXPECT_NEAR(cv::norm(full.map, tiled.map, cv::NORM_INF), 0.0, 1e-6);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(full.channel[c], tiled.channel[c], 1e-9);
+}
+
 TEST(Ssim, MapMarksWhereStructureDiffers) {
   const cv::Mat a = synth::frame();
   cv::Mat b = a.clone();
