@@ -64,19 +64,30 @@ View view_for(const sandbox::Policy& p, const std::string& work, const Install& 
   return {"/box", "/glgrade/runtime", "/glgrade/include", "/glgrade/vrml/glgrade-vrml"};
 }
 
-sandbox::Spec base_spec(const View& v, const std::string& work, const Install& in) {
+// What the step may write: the compile writes student.so into build/, the run writes nothing
+// of the work folder. Writable space is otherwise the box's own size-limited tmpfs (/tmp, with
+// HOME in it), so a program filling the disk fills only that.
+enum class Writes { build_folder, nothing };
+
+sandbox::Spec base_spec(const View& v, const std::string& work, const Install& in, Writes w,
+                        const sandbox::Policy& p) {
   sandbox::Spec s;
-  s.binds = {{work, "/box", true},
-             {in.runtime_dir, "/glgrade/runtime", false},
-             {in.include_dir, "/glgrade/include", false}};
+  s.binds = {{work, "/box", false}};
+  if (w == Writes::build_folder) s.binds.push_back({work + "/build", "/box/build", true});
+  s.binds.push_back({in.runtime_dir, "/glgrade/runtime", false});
+  s.binds.push_back({in.include_dir, "/glgrade/include", false});
   if (!in.vrml_renderer.empty())
     s.binds.push_back({fs::path(in.vrml_renderer).parent_path().string(), "/glgrade/vrml", false});
-  s.env = {"PATH=/usr/bin:/bin", "HOME=" + v.box + "/home", "TMPDIR=" + v.box + "/tmp",
-           "LANG=C.UTF-8", "LC_ALL=C.UTF-8",
+  s.env = {"PATH=/usr/bin:/bin", "LANG=C.UTF-8", "LC_ALL=C.UTF-8",
            // llvmpipe: rasterise on the program's own thread (deterministic, few threads),
            // no shader cache on disk, small malloc arenas (it dies under a tight address space).
            "LP_NUM_THREADS=0", "MESA_SHADER_CACHE_DISABLE=true", "GALLIUM_DRIVER=llvmpipe",
            "MALLOC_ARENA_MAX=2"};
+  // Sandboxed, the sandbox puts HOME and TMPDIR on the box's tmpfs; unsandboxed they are ours.
+  if (p.isolation == sandbox::Isolation::unsafe_none) {
+    s.env.push_back("HOME=" + v.box + "/home");
+    s.env.push_back("TMPDIR=" + v.box + "/tmp");
+  }
   return s;
 }
 
@@ -201,7 +212,7 @@ json run(const Options& o) {
   }
 
   const View v = view_for(o.policy, st.work, o.install);
-  sandbox::Spec spec = base_spec(v, st.work, o.install);
+  sandbox::Spec spec = base_spec(v, st.work, o.install, Writes::nothing, o.policy);
   spec.limits = o.limits.run;
   spec.cwd = v.box + "/src";
   spec.outputs = {{1, kProgramOutputCap}, {2, kProgramOutputCap}, {3, kResultsCap}};
@@ -220,7 +231,7 @@ json run(const Options& o) {
     const auto tc = std::chrono::steady_clock::now();
     build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
     build::Toolchain tc_view{v.include, v.runtime + "/pch", v.runtime};
-    sandbox::Spec cspec = base_spec(v, st.work, o.install);
+    sandbox::Spec cspec = base_spec(v, st.work, o.install, Writes::build_folder, o.policy);
     cspec.limits = o.limits.compile;
     build::Outcome b = build::compile(req, tc_view, cspec, o.policy);
     compile_ms = ms_since(tc);

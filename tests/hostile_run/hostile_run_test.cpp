@@ -111,5 +111,30 @@ TEST(HostileRun, TheProgramCannotReadTheRunnersEnvironmentSecrets) {
   EXPECT_EQ(out.rfind("none|", 0), 0u) << out;
 }
 
+TEST(HostileRun, DiskFillFromTheRunnerStaysInTheBoxesOwnTmpfs) {
+  // The submission's folder is read-only to the program; its writable space is the box's
+  // size-limited tmpfs, so the host's disk is never filled.
+  RunOut r = run(sandboxed(
+      "fill.c",
+      "#include <stdio.h>\n#include <string.h>\n"
+      "static char chunk[1 << 20];\n"
+      "int main(void) { memset(chunk, 'x', sizeof chunk);\n"
+      "  printf(\"cwd %s\\n\", fopen(\"fill.bin\", \"w\") ? \"writable\" : \"read-only\");\n"
+      "  printf(\"build %s\\n\", fopen(\"/box/build/x\", \"w\") ? \"writable\" : \"read-only\");\n"
+      "  long mb = 0; for (int f = 0; f < 64; f++) { char p[64];\n"
+      "    snprintf(p, sizeof p, \"/tmp/fill%d\", f); FILE* o = fopen(p, \"w\"); if (!o) break;\n"
+      "    int i = 0; for (; i < 32; i++) if (fwrite(chunk, 1, sizeof chunk, o) != sizeof chunk)"
+      " break;\n"
+      "    mb += i; if (fclose(o) != 0 || i < 32) break; }\n"
+      "  printf(\"tmp %ld\\n\", mb); return 0; }\n"));
+  const std::string out = r.run["stdout"];
+  EXPECT_NE(out.find("cwd read-only"), std::string::npos) << out;
+  EXPECT_NE(out.find("build read-only"), std::string::npos) << out;
+  long mb = -1;
+  ASSERT_EQ(std::sscanf(out.c_str() + out.find("tmp "), "tmp %ld", &mb), 1) << out;
+  EXPECT_GT(mb, 16);   // the tmpfs is usable
+  EXPECT_LE(mb, 256);  // and bounded by the box size
+}
+
 }  // namespace
 }  // namespace glgrade::testing
