@@ -13,7 +13,7 @@ namespace glgrade::compare {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-constexpr float kFeatureWidth = 0.082f;               // degrees (Sec. 4.2)
+constexpr float kFeatureWidth = 0.082f;  // degrees (Sec. 4.2)
 
 // Sum of Gaussians CSF per opponent channel (Y, Cx, Cz), from the paper's Table 1.
 struct Csf {
@@ -49,10 +49,14 @@ bool have_avx2() {
 #endif
 }
 
-FlipRow pick_flip_row() { return have_avx2() ? flip_row_avx2 : flip_row_baseline; }
+FlipRow pick_flip_row() {
+  return have_avx2() ? flip_row_avx2 : flip_row_baseline;
+}
 
 using YcxczRow = void (*)(const uint8_t*, int, const float*, float*, float*, float*);
-YcxczRow pick_ycxcz_row() { return have_avx2() ? ycxcz_row_avx2 : ycxcz_row_baseline; }
+YcxczRow pick_ycxcz_row() {
+  return have_avx2() ? ycxcz_row_avx2 : ycxcz_row_baseline;
+}
 
 struct Kernels {
   // Colour: channel c is the sum over its terms of weight * separable(g, g).
@@ -208,8 +212,8 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
   // a dirty tile most pixels are such, so the per-pixel colour maths is skipped for them. The
   // mask of pixels near a change is dilated per span (a ROI of `changed`, whose neighbours
   // OpenCV reads from the whole mask), not over the frame.
-  const cv::Mat near_element = cv::getStructuringElement(
-      cv::MORPH_RECT, {2 * k.margin + 1, 2 * k.margin + 1});
+  const cv::Mat near_element =
+      cv::getStructuringElement(cv::MORPH_RECT, {2 * k.margin + 1, 2 * k.margin + 1});
   // Weighted percentiles from a fine histogram: sorting every error would cost more than FLIP.
   constexpr int kBins = 4096;
   std::vector<double> weight(kBins, 0.0);
@@ -241,8 +245,8 @@ FlipResult flip_ldr(const cv::Mat& ref, const cv::Mat& sub, double ppd, const cv
         while (hi > lo && !keep[hi - 1]) --hi;
       }
       flip_row(p_ry + lo, p_rx + lo, p_rz + lo, p_sy + lo, p_sx + lo, p_sz + lo, p_rex + lo,
-               p_rey + lo, p_rpx + lo, p_rpy + lo, p_sex + lo, p_sey + lo, p_spx + lo,
-               p_spy + lo, hi - lo, k.cmax, err + lo);
+               p_rey + lo, p_rpx + lo, p_rpy + lo, p_sex + lo, p_sey + lo, p_spx + lo, p_spy + lo,
+               hi - lo, k.cmax, err + lo);
       float* out = want_map ? res.map.ptr<float>(inner.y + r) + inner.x : nullptr;
       for (int i = lo; i < hi; ++i) {
         const float v = (keep && !keep[i]) ? 0.0f : err[i];

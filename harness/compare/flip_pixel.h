@@ -126,13 +126,14 @@ inline void ycxcz_row_body(const uint8_t* __restrict s, int n, const float* __re
 
 // Error of n pixels from the filtered planes of both images. Branch-free and restrict-qualified
 // so it vectorises; far pixels are zeroed by the caller.
-inline void flip_row_body(const float* __restrict ry, const float* __restrict rx, const float* __restrict rz,
-              const float* __restrict sy, const float* __restrict sx, const float* __restrict sz,
-              const float* __restrict rex, const float* __restrict rey,
-              const float* __restrict rpx, const float* __restrict rpy,
-              const float* __restrict sex, const float* __restrict sey,
-              const float* __restrict spx, const float* __restrict spy, int n, float cmax,
-              float* __restrict err) {
+inline void flip_row_body(const float* __restrict ry, const float* __restrict rx,
+                          const float* __restrict rz, const float* __restrict sy,
+                          const float* __restrict sx, const float* __restrict sz,
+                          const float* __restrict rex, const float* __restrict rey,
+                          const float* __restrict rpx, const float* __restrict rpy,
+                          const float* __restrict sex, const float* __restrict sey,
+                          const float* __restrict spx, const float* __restrict spy, int n,
+                          float cmax, float* __restrict err) {
   const float kn = kPc * cmax, low_gain = kPt / kn, high_gain = (1 - kPt) / (cmax - kn);
   for (int i = 0; i < n; ++i) {
     float l1, a1, b1, l2, a2, b2;
@@ -150,7 +151,6 @@ inline void flip_row_body(const float* __restrict ry, const float* __restrict rx
     err[i] = fast_pow(colour, 1.0f - feature);
   }
 }
-
 
 }  // namespace
 

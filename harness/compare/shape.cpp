@@ -70,7 +70,8 @@ cv::Mat foreground_mask(const cv::Mat& rgba, const std::array<int, 3>& bg, int t
       }
       const __m128i bytes =
           _mm_packs_epi16(_mm_packs_epi32(w[0], w[1]), _mm_packs_epi32(w[2], w[3]));
-      _mm_storeu_si128(reinterpret_cast<__m128i*>(o + x), _mm_andnot_si128(bytes, _mm_set1_epi8(-1)));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(o + x),
+                       _mm_andnot_si128(bytes, _mm_set1_epi8(-1)));
     }
 #endif
     for (; x < rgba.cols; ++x) {

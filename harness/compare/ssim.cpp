@@ -29,15 +29,15 @@ cv::Mat blur(const cv::Mat& m, const cv::Rect& roi) {
   cv::Mat h, out;
   cv::filter2D(m(cv::Rect(roi.x, 0, roi.width, m.rows)), h, CV_32F, row, cv::Point(-1, -1), 0,
                cv::BORDER_REFLECT_101);
-  cv::filter2D(h(cv::Rect(0, roi.y, roi.width, roi.height)), out, CV_32F, col, cv::Point(-1, -1),
-               0, cv::BORDER_REFLECT_101);
+  cv::filter2D(h(cv::Rect(0, roi.y, roi.width, roi.height)), out, CV_32F, col, cv::Point(-1, -1), 0,
+               cv::BORDER_REFLECT_101);
   return out;
 }
 
 // SSIM of n values (interleaved channels) from the blurred moments.
-void ssim_values(const float* __restrict mx, const float* __restrict my,
-                 const float* __restrict xx, const float* __restrict yy,
-                 const float* __restrict xy, int n, float* __restrict s) {
+void ssim_values(const float* __restrict mx, const float* __restrict my, const float* __restrict xx,
+                 const float* __restrict yy, const float* __restrict xy, int n,
+                 float* __restrict s) {
   for (int k = 0; k < n; ++k) {
     const float mxy = mx[k] * my[k];
     const float mx2 = mx[k] * mx[k], my2 = my[k] * my[k];
