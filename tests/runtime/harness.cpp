@@ -71,6 +71,11 @@ RunOut run(const Program& p) {
     in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, img.rgba.data());
     r.frames[c["name"].get<std::string>()] = std::move(img);
   }
+  // Everything a test looks at is in memory now; GLGRADE_KEEP_TEST_OUT keeps the files.
+  if (!std::getenv("GLGRADE_KEEP_TEST_OUT")) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
   return r;
 }
 

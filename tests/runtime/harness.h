@@ -22,7 +22,7 @@ struct Png {
 struct RunOut {
   nlohmann::json run;  // run.json
   std::map<std::string, Png> frames;
-  std::string out_dir;
+  std::string out_dir;  // removed after the run unless GLGRADE_KEEP_TEST_OUT is set
 };
 
 struct Program {
