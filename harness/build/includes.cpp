@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <set>
 
 namespace glgrade::build {
 namespace {
@@ -80,11 +81,11 @@ std::string fix_includes(const std::string& text, const IncludeResolver& resolve
   return out;
 }
 
-IncludeResolver make_resolver(const std::string& submission_dir,
+IncludeResolver make_resolver(const std::vector<std::string>& submission_names,
                               const std::vector<std::string>& include_dirs) {
   namespace fs = std::filesystem;
-  std::vector<std::string> candidates;
-  auto collect = [&](const std::string& root) {
+  std::vector<std::string> candidates = submission_names;
+  for (const std::string& root : include_dirs) {
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(root, ec);
          !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
@@ -92,15 +93,14 @@ IncludeResolver make_resolver(const std::string& submission_dir,
       if (it->is_regular_file(ec))
         candidates.push_back(fs::relative(it->path(), root, ec).string());
     }
-  };
-  collect(submission_dir);
-  for (const std::string& d : include_dirs) collect(d);
-  std::vector<std::string> roots = {submission_dir};
-  roots.insert(roots.end(), include_dirs.begin(), include_dirs.end());
-  for (const char* sys : {"/usr/include", "/usr/include/x86_64-linux-gnu",
-                          "/usr/lib/gcc/x86_64-linux-gnu/12/include"})
-    roots.push_back(sys);
-  auto exists = [roots](const std::string& rel) {
+  }
+  const std::vector<std::string> system = {"/usr/include", "/usr/include/x86_64-linux-gnu",
+                                           "/usr/lib/gcc/x86_64-linux-gnu/12/include"};
+  std::vector<std::string> roots = include_dirs;
+  roots.insert(roots.end(), system.begin(), system.end());
+  std::set<std::string> names(submission_names.begin(), submission_names.end());
+  auto exists = [roots, names](const std::string& rel) {
+    if (names.count(rel)) return true;
     struct stat st;
     for (const std::string& r : roots)
       if (::stat((r + "/" + rel).c_str(), &st) == 0 && S_ISREG(st.st_mode)) return true;
@@ -108,13 +108,10 @@ IncludeResolver make_resolver(const std::string& submission_dir,
   };
   // System folders are too large to list; their GL/ folders are what lab programs spell in
   // other cases (<gl/glu.h>).
-  for (size_t i = 1; i < roots.size(); ++i) {
+  for (const std::string& root : system) {
     std::error_code ec;
-    for (const auto& top : fs::directory_iterator(roots[i], ec)) {
-      if (!top.is_directory(ec) || top.path().filename() != "GL") continue;
-      for (const auto& f : fs::directory_iterator(top.path(), ec))
-        if (f.is_regular_file(ec)) candidates.push_back("GL/" + f.path().filename().string());
-    }
+    for (const auto& f : fs::directory_iterator(root + "/GL", ec))
+      if (f.is_regular_file(ec)) candidates.push_back("GL/" + f.path().filename().string());
   }
   return IncludeResolver(std::move(candidates), exists);
 }

@@ -34,9 +34,9 @@ class IncludeResolver {
 std::string fix_includes(const std::string& text, const IncludeResolver& resolver,
                          std::vector<IncludeFix>* fixes = nullptr);
 
-// The resolver for a build: the submission folder's files, glgrade's include folder, and the
-// system include folders.
-IncludeResolver make_resolver(const std::string& submission_dir,
+// The resolver for a build: the submission's file names (relative paths), glgrade's include
+// folder, and the system include folders.
+IncludeResolver make_resolver(const std::vector<std::string>& submission_names,
                               const std::vector<std::string>& include_dirs);
 
 }  // namespace glgrade::build

@@ -108,30 +108,22 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
       throw InputError("no C or C++ source among the files (.c, .cpp, .cc, .cxx), nor a .wrl");
     st.main_name = st.sources.front();
   }
-  const std::string src = st.work + "/src";
-  int dirfd = ::open(src.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  // Sources are written as the compiler will see them, with include spellings fixed.
-  std::vector<sandbox::UploadedFile> fixed = uploads;
-  build::IncludeResolver resolver = [&] {
-    // Candidates: the submitted names themselves (written below) and glgrade's headers.
-    std::string why = sandbox::write_uploads(dirfd, uploads);
-    if (!why.empty()) throw InputError(why);
-    return build::make_resolver(src, {include_dir});
-  }();
-  for (auto& u : fixed) {
+  // Sources and headers are written as the compiler will see them, include spellings fixed.
+  build::IncludeResolver resolver = build::make_resolver(st.names, {include_dir});
+  for (auto& u : uploads) {
     if (!is_text_code(u.name)) continue;
     std::vector<build::IncludeFix> fixes;
     std::string text = build::fix_includes(u.data, resolver, &fixes);
     for (const auto& f : fixes)
       st.include_fixes.push_back(
           {{"file", u.name}, {"line", f.line}, {"written", f.written}, {"used", f.resolved}});
-    if (fixes.empty()) continue;
-    ::unlinkat(dirfd, u.name.c_str(), 0);
-    u.data = std::move(text);
-    std::string why = sandbox::write_uploads(dirfd, {u});
-    if (!why.empty()) throw InputError(why);
+    if (!fixes.empty()) u.data = std::move(text);
   }
-  ::close(dirfd);
+  const std::string src = st.work + "/src";
+  int dirfd = ::open(src.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  std::string why = dirfd < 0 ? "cannot open " + src : sandbox::write_uploads(dirfd, uploads);
+  if (dirfd >= 0) ::close(dirfd);
+  if (!why.empty()) throw InputError(why);
   return st;
 }
 
