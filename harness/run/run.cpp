@@ -18,6 +18,7 @@
 #include "image_file.h"
 #include "results.h"
 #include "sandbox/upload.h"
+#include "sandbox/verdict.h"
 #include "staging.h"
 
 namespace glgrade::run {
@@ -33,10 +34,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-std::string signal_name(int sig) {
-  const char* abbrev = sigabbrev_np(sig);
-  return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
-}
 
 json step_json(const sandbox::Result& r) {
   json j = {{"verdict", sandbox::to_string(r.verdict)},
@@ -47,7 +44,7 @@ json step_json(const sandbox::Result& r) {
             {"memory_accounting", r.memory_accounting},
             {"isolation", r.isolation}};
   if (r.signal)
-    j["signal"] = signal_name(r.signal);
+    j["signal"] = sandbox::signal_name(r.signal);
   else
     j["exit_code"] = r.exit_code;
   return j;
@@ -116,7 +113,7 @@ std::string verdict_of(const sandbox::Result& r, const Results& res, std::string
       if (!res.faults.empty())
         *detail = res.faults.front().value("message", "");
       else if (r.signal)
-        *detail = "the program was killed by " + signal_name(r.signal);
+        *detail = "the program was killed by " + sandbox::signal_name(r.signal);
       else
         *detail = "the program exited with status " + std::to_string(r.exit_code);
       return "runtime_error";
@@ -280,7 +277,7 @@ json run(const Options& o) {
   j["verdict_detail"] = detail;
   j["outcome"] = outcome_of(r, res);
   if (r.signal)
-    j["signal"] = signal_name(r.signal);
+    j["signal"] = sandbox::signal_name(r.signal);
   else
     j["exit_code"] = r.exit_code;
   const auto tw = std::chrono::steady_clock::now();
