@@ -34,7 +34,6 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-
 json step_json(const sandbox::Result& r) {
   json j = {{"verdict", sandbox::to_string(r.verdict)},
             {"detail", r.detail},

@@ -25,12 +25,9 @@ double now_ms() {
   return g_now_ms;
 }
 
-void take_due_captures(double from, double to);  // player.cpp
-
 void advance_to(double t) {
   if (!(t > g_now_ms)) return;
-  double from = g_now_ms;
-  take_due_captures(from, t);
+  take_due_captures(t);
   g_now_ms = t;
   // Inside the program's code (a callback, or main after the window opened) the script may
   // go on: captures and waits need no event loop.

@@ -39,6 +39,13 @@ Armed* armed_for(size_t step) {
   return nullptr;
 }
 
+void mark_script_done() {
+  g_done = true;
+  send({{"type", "script_done"},
+        {"virtual_ms", now_ms()},
+        {"frames_presented", frames_presented()}});
+}
+
 void note_returned_to_loop() {
   g_blocked_since = -1;
 }
@@ -162,12 +169,7 @@ void pump(bool in_callback) {
     ++g_idx;
   }
   g_pumping = false;
-  if (g_idx >= g_script.steps.size() && !g_done) {
-    g_done = true;
-    send({{"type", "script_done"},
-          {"virtual_ms", now_ms()},
-          {"frames_presented", frames_presented()}});
-  }
+  if (g_idx >= g_script.steps.size() && !g_done) mark_script_done();
   // Still inside the program's callback with nothing left to do: the run is complete.
   if (g_done && in_callback) finish_run(0);
 }
@@ -185,27 +187,20 @@ void load_script(const Script& s) {
 const Script& current_script() {
   return g_script;
 }
-bool script_done() {
-  return g_done;
-}
 
 // True when the step being played is the last one: an ESC there ends the script, not the run
 // before its end.
-bool on_last_step() {
+static bool on_last_step() {
   return g_idx + 1 >= g_script.steps.size();
 }
 
 void mark_done_on_quit() {
   if (!g_done && on_last_step() && !g_script.steps.empty() &&
-      !std::holds_alternative<Capture>(g_script.steps[g_idx])) {
-    g_done = true;
-    send({{"type", "script_done"},
-          {"virtual_ms", now_ms()},
-          {"frames_presented", frames_presented()}});
-  }
+      !std::holds_alternative<Capture>(g_script.steps[g_idx]))
+    mark_script_done();
 }
 
-void take_due_captures(double, double to) {
+void take_due_captures(double to) {
   for (Armed& a : g_armed) {
     if (a.taken || !(a.at_ms < to)) continue;
     a.taken = true;
