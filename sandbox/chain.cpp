@@ -3,7 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <mutex>
+#include <future>
+#include <string>
 
 #include "sandbox/launch.h"
 #include "sandbox/mounts.h"
@@ -69,8 +70,9 @@ Prepared prepare_unsafe(const Spec& spec) {
 Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   Prepared p;
   p.sandboxed = true;
-  if (std::string why = check_available(); !why.empty()) {
-    p.setup_error = "sandbox unavailable: " + why;
+  start_availability_probe();
+  if (::geteuid() != 0) {
+    p.setup_error = "sandbox unavailable: " + check_available();
     return p;
   }
   if (policy.slot < 0 || policy.slot >= kMaxSlots) {
@@ -103,24 +105,29 @@ Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   return p;
 }
 
-std::string check_available() {
-  static std::once_flag once;
-  static std::string why;
-  std::call_once(once, [] {
-    if (::geteuid() != 0) {
-      why = "the sandbox runs each slot as its own UID and needs root to switch to it (running "
-            "as uid " + std::to_string(::geteuid()) + ")";
-      return;
-    }
+namespace {
+
+// The namespace probe starts a throw-away box (~30 ms, most of it creating the network
+// namespace): it runs beside the first real step instead of before it. Nothing depends on it
+// for safety (a box that cannot be made runs nothing); it only tells a grader fault from the
+// program's, which every sandboxed wait() checks (launcher.cpp).
+std::shared_future<std::string>& probe() {
+  static std::shared_future<std::string> f = std::async(std::launch::async, []() -> std::string {
+    if (::geteuid() != 0)
+      return "the sandbox runs each slot as its own UID and needs root to switch to it (running "
+             "as uid " + std::to_string(::geteuid()) + ")";
     std::string err;
-    if (seccomp_program(&err).empty()) {
-      why = "cannot build the seccomp filter: " + err;
-      return;
-    }
-    why = probe_namespaces(slot_uid(0), static_cast<gid_t>(slot_uid(0)));
-  });
-  return why;
+    if (seccomp_program(&err).empty()) return "cannot build the seccomp filter: " + err;
+    return probe_namespaces(slot_uid(0), static_cast<gid_t>(slot_uid(0)));
+  }).share();
+  return f;
 }
+
+}  // namespace
+
+void start_availability_probe() { probe(); }
+
+std::string check_available() { return probe().get(); }
 
 std::unique_ptr<Process> start(const Spec& spec, const Policy& policy) {
   Prepared p = policy.isolation == Isolation::unsafe_none ? prepare_unsafe(spec)

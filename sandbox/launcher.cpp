@@ -149,6 +149,10 @@ class ProcessImpl final : public Process {
     o.setup_error = prep_.setup_error;
     if (o.setup_error.empty() && !waited_) collect(o, r);
     waited_ = true;
+    // A box that could not be made failed before the program: that is the grader's fault.
+    if (prep_.sandboxed && o.setup_error.empty())
+      if (std::string why = check_available(); !why.empty())
+        o.setup_error = "sandbox unavailable: " + why;
     Classified c = classify(o);
     r.verdict = c.verdict;
     r.exit_code = c.exit_code;

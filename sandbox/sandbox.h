@@ -100,6 +100,9 @@ std::unique_ptr<Process> start(const Spec& spec, const Policy& policy);
 Result run(const Spec& spec, const Policy& policy);
 
 // Empty when the machine can run sandboxed steps, else what is missing (for error messages).
+// Blocks until the probe (a throw-away box, ~30 ms) has finished; start_availability_probe()
+// starts it in the background, as the first sandboxed start() does.
 std::string check_available();
+void start_availability_probe();
 
 }  // namespace glgrade::sandbox
