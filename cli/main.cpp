@@ -9,7 +9,7 @@ namespace {
 void usage(FILE* f) {
   std::fputs(
       "usage:\n"
-      "  glgrade run FILE... [--script S.json] [--out DIR] [--no-sandbox]\n"
+      "  glgrade run FILE... [--script S.json] [--out DIR] [--compiler auto|gcc|tcc] [--no-sandbox]\n"
       "      compile and run a lab program (or render a .wrl scene) under an event script;\n"
       "      writes DIR/NAME.png for each capture and DIR/run.json (default DIR: out)\n"
       "  glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]\n"

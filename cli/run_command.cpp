@@ -26,6 +26,13 @@ int run_command(int argc, char** argv) {
     if (a == "--script" || a == "--out") {
       if (i + 1 >= argc) return bad(a + " needs a value");
       (a == "--script" ? script_path : o.out_dir) = argv[++i];
+    } else if (a == "--compiler") {
+      if (i + 1 >= argc) return bad(a + " needs a value");
+      try {
+        o.compiler = build::compiler_from_string(argv[++i]);
+      } catch (const std::invalid_argument& e) {
+        return bad(e.what());
+      }
     } else if (a == "--no-sandbox") {
       o.policy.isolation = sandbox::Isolation::unsafe_none;
     } else if (a.rfind("--", 0) == 0) {
@@ -47,18 +54,13 @@ int run_command(int argc, char** argv) {
       return bad(script_path + ": " + e.what());
     }
   }
-  if (o.policy.isolation == sandbox::Isolation::unsafe_none) {
+  if (o.policy.isolation == sandbox::Isolation::unsafe_none)
     std::fputs(
         "glgrade run: WARNING: --no-sandbox runs the program with your own rights, without any\n"
         "isolation. Use it only for your own code.\n",
         stderr);
-  } else if (std::string missing = sandbox::check_available(); !missing.empty()) {
-    std::fprintf(stderr,
-                 "glgrade run: refusing to run untrusted code: the sandbox cannot be set up "
-                 "here (%s).\nUse --no-sandbox only to check your own program.\n",
-                 missing.c_str());
-    return 3;
-  }
+  else
+    sandbox::start_availability_probe();  // beside the run; checked before results are kept
   nlohmann::json j;
   try {
     j = run::run(o);
@@ -68,6 +70,14 @@ int run_command(int argc, char** argv) {
     std::fprintf(stderr, "glgrade run: internal error: %s\n", e.what());
     return 3;
   }
+  if (o.policy.isolation != sandbox::Isolation::unsafe_none)
+    if (std::string missing = sandbox::check_available(); !missing.empty()) {
+      std::fprintf(stderr,
+                   "glgrade run: refusing to run untrusted code: the sandbox cannot be set up "
+                   "here (%s).\nUse --no-sandbox only to check your own program.\n",
+                   missing.c_str());
+      return 3;
+    }
   std::string path = o.out_dir + "/run.json";
   std::ofstream out(path);
   out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

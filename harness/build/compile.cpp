@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <sstream>
+#include <stdexcept>
 
 #include "build_flags.h"
 
@@ -16,7 +17,49 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
+bool is_ident(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// `word` as a whole identifier anywhere in `text` (comments and strings included: the check
+// only ever sends a file to gcc, which is always correct).
+bool has_identifier(const std::string& text, const std::string& word) {
+  for (size_t p = text.find(word); p != std::string::npos; p = text.find(word, p + 1)) {
+    bool start = p == 0 || !is_ident(text[p - 1]);
+    bool end = p + word.size() >= text.size() || !is_ident(text[p + word.size()]);
+    if (start && end) return true;
+  }
+  return false;
+}
+
 }  // namespace
+
+Compiler compiler_from_string(const std::string& s) {
+  if (s == "auto") return Compiler::automatic;
+  if (s == "gcc") return Compiler::gcc;
+  if (s == "tcc") return Compiler::tcc;
+  throw std::invalid_argument("unknown compiler \"" + s + "\" (auto, gcc or tcc)");
+}
+
+const char* to_string(Compiler c) {
+  switch (c) {
+    case Compiler::gcc:
+      return "gcc";
+    case Compiler::tcc:
+      return "tcc";
+    default:
+      return "auto";
+  }
+}
+
+std::string tcc_unsuitable(const std::vector<std::pair<std::string, std::string>>& texts) {
+  for (const auto& [name, text] : texts) {
+    if (is_cxx(name)) return name + " is C++";
+    for (const char* w : {"constructor", "__constructor__", "destructor", "__destructor__"})
+      if (has_identifier(text, w)) return name + " mentions " + std::string(w);
+  }
+  return "";
+}
 
 std::string extension(const std::string& name) {
   auto dot = name.rfind('.');
@@ -48,8 +91,11 @@ std::vector<std::string> command(const Request& r, const Toolchain& t) {
     cmd.push_back(is_cxx(s) ? "-xc++" : "-xc");
     cmd.push_back(s);
   }
+  // -Bsymbolic: the program's own functions and globals are the ones its code uses, as in the
+  // executable Visual C linked; without it libc's sync, index or usleep would interpose them.
   cmd.insert(cmd.end(),
-             {"-xnone", "-shared", "-Wl,@" + t.runtime_dir + "/wrap.rsp", "-Wl,--no-undefined",
+             {"-xnone", "-shared", "-Wl,-Bsymbolic", "-Wl,@" + t.runtime_dir + "/wrap.rsp",
+              "-Wl,--no-undefined",
               "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm", "-o", r.output});
   return cmd;
 }

@@ -1,4 +1,11 @@
-// Compiling and linking a submission into student.so, one sandboxed step.
+// Compiling and linking a submission into student.so, one sandboxed step; and which compiler a
+// submission gets.
+//
+// Two compilers build a submission. C sources go to tcc inside the runner itself (libtcc,
+// harness/runtime/runner/load_tcc.cpp): no compile box, no linker, ~15 ms against ~100 ms for
+// gcc + ld, and the same frames (tests/labs checks every reference program both ways). gcc/g++
+// build C++, anything tcc refuses (its diagnostics are then gcc's, which students read better),
+// and whatever an instructor forces to gcc.
 //
 // All GL, GLU and aux calls of the student's objects are redirected (ld --wrap) to counting
 // wrappers in libglgrade_runtime.so, so the link needs nothing but that library and libc/libm,
@@ -8,6 +15,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sandbox/sandbox.h"
@@ -27,6 +35,15 @@ struct Request {
   std::vector<std::string> sources;  // file names inside src_dir
   std::string output;                // the shared object to write, as the step sees it
 };
+
+enum class Compiler { automatic, gcc, tcc };
+Compiler compiler_from_string(const std::string& s);  // "auto" | "gcc" | "tcc"; throws invalid_argument
+const char* to_string(Compiler c);
+
+// Why tcc must not build these files ("" if it may): a C++ source, or a constructor or
+// destructor attribute, which tcc's in-memory output would never run. `texts` are the
+// submission's code files (sources and headers), by name.
+std::string tcc_unsuitable(const std::vector<std::pair<std::string, std::string>>& texts);
 
 std::string extension(const std::string& name);  // lower-case, without the dot
 bool is_source(const std::string& name);         // .c .cpp .cc .cxx (case-insensitive)

@@ -6,7 +6,7 @@ Results parse_results(const std::string& s, const ResultLimits& lim) {
   using nlohmann::json;
   Results r;
   size_t pos = 0;
-  while (pos < s.size()) {
+  for (bool first = true; pos < s.size(); first = false) {
     if (s.size() - pos < 4) {
       r.error = "truncated message length";
       break;
@@ -74,6 +74,8 @@ Results parse_results(const std::string& s, const ResultLimits& lim) {
         r.stuck = h;
       } else if (type == "fault") {
         r.faults.push_back(h);
+      } else if (type == "compiled" || type == "compile_failed") {
+        if (first) r.compile = h;
       } else {
         r.error = "unknown message type \"" + type + "\"";
         break;

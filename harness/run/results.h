@@ -25,6 +25,9 @@ struct Results {
   std::vector<Frame> frames;
   std::vector<std::string> logs;
   std::optional<nlohmann::json> script_done, end, stuck;
+  // "compiled" / "compile_failed" of a --tcc runner: only as the stream's first message, which
+  // the runner writes before any of the student's code has run (later ones are ignored).
+  std::optional<nlohmann::json> compile;
   std::vector<nlohmann::json> faults;
   std::string error;  // why the stream could not be read to its end, if it could not
 };

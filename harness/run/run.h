@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "build/compile.h"
 #include "sandbox/sandbox.h"
 #include "script/script.h"
 
@@ -34,6 +35,9 @@ struct Options {
   std::string out_dir = "out";
   sandbox::Policy policy;
   StepLimits limits;
+  // automatic: tcc for C when it can (build/compile.h), gcc otherwise and when tcc refuses;
+  // gcc / tcc: that compiler only (tcc on C++ is bad input).
+  build::Compiler compiler = build::Compiler::automatic;
   Install install = Install::from_build();
 };
 

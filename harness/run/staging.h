@@ -14,6 +14,7 @@ struct Staged {
   std::vector<std::string> sources;  // the C/C++ files among them
   std::string main_name;             // the first source, or the scene for VRML
   bool vrml = false;
+  std::string tcc_unsuitable;        // build::tcc_unsuitable of the code files
   nlohmann::json include_fixes = nlohmann::json::array();
 
   Staged() = default;

@@ -35,8 +35,13 @@ set_target_properties(glgrade_runtime PROPERTIES
   OUTPUT_NAME glgrade_runtime
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/runtime)
 
-add_executable(glgrade-runner runner/main.cpp)
-target_link_libraries(glgrade-runner PRIVATE glgrade_runtime)
+# libtcc (Debian libtcc-dev, a static library) compiles C submissions inside the runner; its
+# libtcc1.a and headers come from the tcc package, found at run time under /usr.
+find_library(GLGRADE_LIBTCC NAMES libtcc.a tcc REQUIRED)
+find_path(GLGRADE_LIBTCC_INCLUDE libtcc.h REQUIRED)
+add_executable(glgrade-runner runner/main.cpp runner/load_so.cpp runner/load_tcc.cpp)
+target_include_directories(glgrade-runner PRIVATE ${GLGRADE_LIBTCC_INCLUDE})
+target_link_libraries(glgrade-runner PRIVATE glgrade_runtime ${GLGRADE_LIBTCC} ${CMAKE_DL_LIBS})
 set_target_properties(glgrade-runner PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/runtime
   BUILD_RPATH "$ORIGIN")

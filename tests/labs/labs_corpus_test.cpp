@@ -97,14 +97,17 @@ std::string safe_name(const std::string& rel) {
   return s;
 }
 
-RunResult run_glgrade(const Program& p) {
+// compiler: "" for glgrade's own choice (tcc for C), or a --compiler value.
+RunResult run_glgrade(const Program& p, const std::string& compiler = "") {
   RunResult r;
-  r.out = fs::path(testing::TempDir()) / "glgrade_labs" / safe_name(p.rel);
+  r.out = fs::path(testing::TempDir()) / "glgrade_labs" /
+          (safe_name(p.rel) + (compiler.empty() ? "" : "_" + compiler));
   fs::remove_all(r.out);
   fs::create_directories(r.out);
   std::vector<std::string> args = {GLGRADE_BIN, "run", p.source.string()};
   for (const auto& d : p.data) args.push_back(d.string());
   args.insert(args.end(), {"--script", p.script.string(), "--out", r.out.string(), "--no-sandbox"});
+  if (!compiler.empty()) args.insert(args.end(), {"--compiler", compiler});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -209,6 +212,43 @@ TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, ReferenceLabs, testing::ValuesIn(discover()),
+                         [](const testing::TestParamInfo<Program>& i) {
+                           return safe_name(i.param.rel);
+                         });
+
+// C programs are built in memory by tcc unless tcc refuses them; gcc builds the rest. Whichever
+// builds a program, it must show the same pixels: tcc is only worth its speed if a student's
+// grade cannot depend on it.
+class TccAgainstGcc : public testing::TestWithParam<Program> {};
+
+TEST_P(TccAgainstGcc, BothBuildsDrawByteIdenticalFrames) {
+  const Program& p = GetParam();
+  const RunResult tcc = run_glgrade(p, "tcc");
+  const RunResult gcc = run_glgrade(p, "gcc");
+  ASSERT_TRUE(tcc.report.is_object()) << describe(tcc);
+  ASSERT_TRUE(gcc.report.is_object()) << describe(gcc);
+  EXPECT_EQ(tcc.report["compile"].value("compiler", ""), "tcc") << describe(tcc);
+  EXPECT_EQ(gcc.report["compile"].value("compiler", ""), "gcc") << describe(gcc);
+  ASSERT_EQ(tcc.report.value("verdict", ""), "ok") << describe(tcc);
+  ASSERT_EQ(gcc.report.value("verdict", ""), "ok") << describe(gcc);
+  ASSERT_EQ(tcc.report["captures"].size(), gcc.report["captures"].size());
+  for (const auto& c : gcc.report["captures"]) {
+    const std::string name = c.value("name", "");
+    EXPECT_EQ(capture_sha(tcc, name), c.value("sha256", ""))
+        << p.rel << ", capture " << name << ": tcc " << capture_file(tcc, name) << " vs gcc "
+        << capture_file(gcc, name);
+  }
+  EXPECT_EQ(tcc.report["trace"], gcc.report["trace"]) << p.rel << ": the calls differ";
+}
+
+std::vector<Program> c_programs() {
+  std::vector<Program> out;
+  for (const auto& p : discover())
+    if (p.source.extension() == ".c") out.push_back(p);
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, TccAgainstGcc, testing::ValuesIn(c_programs()),
                          [](const testing::TestParamInfo<Program>& i) {
                            return safe_name(i.param.rel);
                          });

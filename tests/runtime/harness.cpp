@@ -55,6 +55,7 @@ RunOut run(const Program& p) {
     o.script_given = true;
   }
   o.out_dir = dir + "/out";
+  o.compiler = p.compiler;
   o.policy.isolation =
       p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;
   RunOut r;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "build/compile.h"
+
 namespace glgrade::testing {
 
 struct Png {
@@ -29,6 +31,7 @@ struct Program {
   std::map<std::string, std::string> files;  // name -> content
   nlohmann::json script;                     // null: no script
   bool sandboxed = false;
+  build::Compiler compiler = build::Compiler::automatic;
 };
 
 RunOut run(const Program& p);

@@ -36,6 +36,18 @@ TEST(ResultsTest, FramesAndMessagesAreRead) {
   EXPECT_TRUE(r.script_done.has_value());
 }
 
+TEST(ResultsTest, CompileStatusCountsOnlyAsTheFirstMessage) {
+  // The runner reports its tcc compile before any of the student's code runs; a "compiled" the
+  // program writes later cannot turn a failed compile into a run.
+  Results first = parse_results(message({{"type", "compile_failed"}, {"diagnostics", "d"}}) +
+                                message({{"type", "compiled"}}));
+  ASSERT_TRUE(first.compile.has_value());
+  EXPECT_EQ(first.compile->value("type", ""), "compile_failed");
+  Results later = parse_results(message({{"type", "window"}}) + message({{"type", "compiled"}}));
+  EXPECT_FALSE(later.compile.has_value());
+  EXPECT_TRUE(later.error.empty()) << later.error;
+}
+
 TEST(ResultsTest, ATruncatedStreamKeepsTheFramesBeforeIt) {
   std::string s = frame("a", 2, 2) + frame("b", 2, 2);
   Results r = parse_results(s.substr(0, s.size() - 5));

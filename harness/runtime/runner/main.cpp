@@ -1,10 +1,11 @@
 // glgrade-runner: the process the student's code runs in.
 //
-// Started by the host before the student's code is even compiled, it pays OSMesa/llvmpipe
-// start-up first, then waits on its control pipe for "go <student.so>", loads the student's
-// shared object, and calls its main (or WinMain). Everything it reports goes through the
-// results channel (harness/protocol/channel.h); the host decides the outcome.
-#include <dlfcn.h>
+// Two ways in (load.h). With --tcc, the runner compiles the C sources itself in memory, reports
+// "compiled" or "compile_failed" before anything of the student's runs, then opens the window.
+// Without, the host starts it before gcc has even begun: it pays OSMesa/llvmpipe start-up, then
+// waits on its control pipe for "go <student.so>" and loads that. Either way it then calls the
+// program's main (or WinMain). Everything it reports goes through the results channel
+// (harness/protocol/channel.h); the host decides the outcome.
 #include <time.h>
 #include <unistd.h>
 
@@ -14,8 +15,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "core/runtime.h"
+#include "load.h"
 #include "trace/trace.h"
 
 namespace rt = glgrade::rt;
@@ -30,7 +33,7 @@ double real_ms() {
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 }
-double g_t_start = real_ms(), g_t_warm = 0, g_t_go = 0, g_t_loaded = 0;
+double g_t_start = real_ms(), g_t_compiled = 0, g_t_warm = 0, g_t_go = 0, g_t_loaded = 0;
 
 // Registered before the student's code is loaded, so it runs after the program's own atexit
 // handlers; it then leaves at once: Mesa's and LLVM's teardown would cost tens of milliseconds
@@ -52,20 +55,6 @@ std::string read_control_line() {
   return line;
 }
 
-using MainFn = int (*)(int, char**, char**);
-using WinMainFn = int (*)(HINSTANCE, HINSTANCE, LPSTR, int);
-
-// The build renames main to glgrade_user_main (so `void main` is valid C++ too); in C++ it keeps
-// C++ linkage, so its mangled name depends on the parameters.
-MainFn find_main(void* h) {
-  static const char* names[] = {
-      "glgrade_user_main",          "_Z17glgrade_user_mainv",       "_Z17glgrade_user_mainiPPc",
-      "_Z17glgrade_user_mainiPPKc", "_Z17glgrade_user_mainiPPcS0_", "_Z17glgrade_user_mainiPKPc"};
-  for (const char* n : names)
-    if (void* p = dlsym(h, n)) return reinterpret_cast<MainFn>(p);
-  return nullptr;
-}
-
 }  // namespace
 
 namespace glgrade::rt {
@@ -78,7 +67,8 @@ void send_end() {
         {"frames_presented", frames_presented()},
         {"trace", {{"calls", trace::calls_json()}, {"begin_modes", trace::begin_modes_json()}}},
         {"runner_ms",
-         {{"warm_up", g_t_warm - g_t_start},
+         {{"compile", g_t_compiled ? g_t_compiled - g_t_start : 0.0},
+          {"warm_up", g_t_warm - (g_t_compiled ? g_t_compiled : g_t_start)},
           {"waiting_for_build", g_t_go - g_t_warm},
           {"loading", g_t_loaded - g_t_go},
           {"program", real_ms() - g_t_loaded}}}});
@@ -91,20 +81,60 @@ void finish_run(int exit_code) {
 
 }  // namespace glgrade::rt
 
+namespace {
+
+// A compile that takes this long is not a lab program: the host then runs gcc, whose own box
+// and limits give the verdict (an #include of /dev/zero, a huge initialiser...).
+constexpr unsigned kTccSeconds = 5;
+
+struct Args {
+  std::string script, program = "program", wrap_list;
+  bool tcc = false;
+  std::vector<std::string> sources, include_dirs;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    std::string k = argv[i];
+    if (k == "--tcc") {
+      a.tcc = true;
+      continue;
+    }
+    if (i + 1 >= argc) break;
+    std::string v = argv[++i];
+    if (k == "--script") a.script = v;
+    else if (k == "--program") a.program = v;
+    else if (k == "--source") a.sources.push_back(v);
+    else if (k == "--include") a.include_dirs.push_back(v);
+    else if (k == "--wrap-list") a.wrap_list = v;
+  }
+  return a;
+}
+
+glgrade::runner::Loaded compile_here(const Args& a) {
+  alarm(kTccSeconds);  // SIGALRM ends the runner: the host sees no "compiled" and runs gcc
+  glgrade::runner::Loaded l =
+      glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list});
+  alarm(0);
+  g_t_compiled = real_ms();
+  if (l.ok)
+    rt::send({{"type", "compiled"}, {"compiler", "tcc"}, {"ms", g_t_compiled - g_t_start}});
+  else
+    rt::send({{"type", "compile_failed"}, {"compiler", "tcc"}, {"diagnostics", l.error}});
+  return l;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   // Line-buffered before anything can print (constructors run at dlopen): what the program
   // printed survives a crash, as it would on a console.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  std::string script_path, program = "program";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--script"))
-      script_path = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--program"))
-      program = argv[i + 1];
-  }
+  const Args args = parse_args(argc, argv);
   try {
-    if (!script_path.empty()) {
-      std::ifstream in(script_path);
+    if (!args.script.empty()) {
+      std::ifstream in(args.script);
       std::stringstream ss;
       ss << in.rdbuf();
       rt::load_script(glgrade::script::parse_text(ss.str()));
@@ -114,32 +144,42 @@ int main(int argc, char** argv) {
     return 70;
   }
 
+  glgrade::runner::Loaded loaded;
+  if (args.tcc) {
+    loaded = compile_here(args);
+    if (!loaded.ok) {  // the host falls back to gcc, which gives the diagnostics
+      std::fflush(nullptr);
+      _exit(0);
+    }
+  }
   rt::warm_up();
   g_t_warm = real_ms();
 
-  std::string line = read_control_line();
-  g_t_go = real_ms();
-  if (line.rfind("go ", 0) != 0) return 0;  // the host aborted (e.g. a compile error)
-  std::string so = line.substr(3);
-
-  void* h = dlopen(so.c_str(), RTLD_NOW | RTLD_GLOBAL);
-  if (!h) {
-    rt::fault("program", std::string("the program could not be loaded: ") + dlerror());
-    return 1;
+  if (!args.tcc) {
+    std::string line = read_control_line();
+    g_t_go = real_ms();
+    if (line.rfind("go ", 0) != 0) return 0;  // the host aborted (e.g. a compile error)
+    loaded = glgrade::runner::load_shared_object(line.substr(3));
+    if (!loaded.ok) {
+      rt::fault("program", loaded.error);
+      return 1;
+    }
+  } else {
+    g_t_go = g_t_warm;
   }
   on_exit(on_exit_hook, nullptr);
   g_t_loaded = real_ms();
 
   static char arg0[256];
-  std::snprintf(arg0, sizeof arg0, "%s", program.c_str());
-  static char* args[] = {arg0, nullptr};
+  std::snprintf(arg0, sizeof arg0, "%s", args.program.c_str());
+  static char* argv_[] = {arg0, nullptr};
   static char* envp[] = {nullptr};
   rt::enter_program();
-  if (MainFn m = find_main(h)) {
-    m(1, args, envp);
-  } else if (void* w = dlsym(h, "WinMain")) {
+  if (loaded.program.main) {
+    loaded.program.main(1, argv_, envp);
+  } else if (loaded.program.win_main) {
     static char cmdline[] = "";
-    reinterpret_cast<WinMainFn>(w)(
+    loaded.program.win_main(
         auxGetHWND() ? reinterpret_cast<HINSTANCE>(auxGetHWND()) : nullptr, nullptr, cmdline, 1);
   } else {
     rt::fault("program", "no main function: the program needs main() or WinMain()");

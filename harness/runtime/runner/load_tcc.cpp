@@ -1,0 +1,116 @@
+#include <dlfcn.h>
+#include <libtcc.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "load.h"
+
+namespace glgrade::runner {
+namespace {
+
+constexpr size_t kDiagnosticsCap = 64 << 10;
+
+struct Diagnostics {
+  std::string text;
+  bool quiet = false;  // while the wrapped symbols are added: "defined twice" is expected there
+};
+
+void on_error(void* opaque, const char* message) {
+  auto* d = static_cast<Diagnostics*>(opaque);
+  if (d->quiet || d->text.size() >= kDiagnosticsCap) return;
+  d->text += message;
+  d->text += '\n';
+}
+
+std::string read_file(const std::string& path, bool* ok) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *ok = static_cast<bool>(in) || in.eof();
+  return ss.str();
+}
+
+// Visual C linked what `#pragma comment(lib, "opengl32.lib")` named; tcc would look the
+// library up and fail. The line is blanked, so the numbering of the rest stays.
+std::string without_pragma_comment_lib(std::string text) {
+  size_t pos = 0;
+  while (pos < text.size()) {
+    size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    size_t i = text.find_first_not_of(" \t", pos);
+    if (i < end && text[i] == '#') {
+      size_t j = text.find_first_not_of(" \t", i + 1);
+      if (j < end && text.compare(j, 6, "pragma") == 0) {
+        size_t k = text.find_first_not_of(" \t", j + 6);
+        if (k < end && text.compare(k, 7, "comment") == 0)
+          for (size_t c = pos; c < end; ++c)
+            if (text[c] != '\r') text[c] = ' ';
+      }
+    }
+    pos = end + 1;
+  }
+  return text;
+}
+
+// "--wrap=NAME" per line.
+std::vector<std::string> wrapped_names(const std::string& path, bool* ok) {
+  std::vector<std::string> names;
+  std::string text = read_file(path, ok);
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("--wrap=", 0) == 0) names.push_back(line.substr(7));
+  return names;
+}
+
+}  // namespace
+
+Loaded compile_with_tcc(const TccRequest& r) {
+  Loaded l;
+  bool ok = false;
+  const std::vector<std::string> wrapped = wrapped_names(r.wrap_list, &ok);
+  if (!ok || wrapped.empty()) {
+    l.error = "glgrade: cannot read the wrap list " + r.wrap_list;
+    return l;
+  }
+  // Never deleted: the program's code and data live in the state's memory.
+  TCCState* s = tcc_new();
+  static Diagnostics diag;
+  tcc_set_error_func(s, &diag, on_error);
+  tcc_set_output_type(s, TCC_OUTPUT_MEMORY);
+  // The same language as the gcc build: no warnings, the prefix header's declarations, main
+  // renamed (see harness/build/CMakeLists.txt).
+  tcc_set_options(s, "-w");
+  for (const std::string& d : r.include_dirs) tcc_add_include_path(s, d.c_str());
+  tcc_add_include_path(s, ".");
+  tcc_define_symbol(s, "main", "glgrade_user_main");
+  for (const std::string& src : r.sources) {
+    std::string text = read_file(src, &ok);
+    if (!ok) {
+      l.error = "cannot read " + src;
+      return l;
+    }
+    // The prefix is included first, as gcc's -include does; #line keeps the student's names
+    // and numbers in diagnostics.
+    std::string unit = "#include <glgrade_prefix.h>\n#line 1 \"" + src + "\"\n" +
+                       without_pragma_comment_lib(std::move(text));
+    if (tcc_compile_string(s, unit.c_str()) < 0) {
+      l.error = diag.text;
+      return l;
+    }
+  }
+  diag.quiet = true;
+  for (const std::string& name : wrapped)
+    if (void* w = dlsym(RTLD_DEFAULT, ("__wrap_" + name).c_str())) tcc_add_symbol(s, name.c_str(), w);
+  diag.quiet = false;
+  if (tcc_relocate(s, TCC_RELOCATE_AUTO) < 0) {
+    l.error = diag.text;
+    return l;
+  }
+  l.ok = true;
+  l.program.main = reinterpret_cast<MainFn>(tcc_get_symbol(s, "glgrade_user_main"));
+  l.program.win_main = reinterpret_cast<WinMainFn>(tcc_get_symbol(s, "WinMain"));
+  return l;
+}
+
+}  // namespace glgrade::runner
