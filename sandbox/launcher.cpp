@@ -136,6 +136,7 @@ class ProcessImpl final : public Process {
   }
 
   int stdin_fd() override { return stdin_fd_; }
+  void restart_wall_clock() override { start_ = Clock::now(); }
 
   Result wait() override {
     Observation o;

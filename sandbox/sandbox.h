@@ -90,6 +90,9 @@ class Process {
   virtual ~Process() = default;
   virtual int stdin_fd() = 0;  // -1 unless Spec::stdin_pipe; close it to send EOF
   virtual Result wait() = 0;   // blocks; collects outputs and enforces wall time
+  // Wall time counts from now (before wait()): a runner started ahead of time, waiting in a
+  // pool, is timed from when it is given its program. CPU time is never reset.
+  virtual void restart_wall_clock() = 0;
 };
 
 // Launches the step; an unusable sandbox yields a Process whose wait() reports internal_error

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -16,10 +17,12 @@
 
 #include "build/compile.h"
 #include "build/includes.h"
+#include "pool.h"
 #include "report.h"
 #include "results.h"
 #include "sandbox/upload.h"
 #include "staging.h"
+#include "steps.h"
 
 namespace glgrade::run {
 namespace fs = std::filesystem;
@@ -27,76 +30,8 @@ using nlohmann::json;
 
 namespace {
 
-constexpr size_t kProgramOutputCap = 64 << 10;
-constexpr size_t kResultsCap = 512ull << 20;
-
 double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The paths every step uses, as the step sees them.
-struct View {
-  std::string box, runtime, include, vrml;
-};
-
-View view_for(const sandbox::Policy& p, const std::string& work, const Install& in) {
-  if (p.isolation == sandbox::Isolation::unsafe_none)
-    return {work, in.runtime_dir, in.include_dir, in.vrml_renderer};
-  return {"/box", "/glgrade/runtime", "/glgrade/include", "/glgrade/vrml/glgrade-vrml"};
-}
-
-// What the step may write: the compile writes student.so into build/, the run writes nothing
-// of the work folder. Writable space is otherwise the box's own size-limited tmpfs (/tmp, with
-// HOME in it), so a program filling the disk fills only that.
-enum class Writes { build_folder, nothing };
-
-sandbox::Spec base_spec(const View& v, const std::string& work, const Install& in, Writes w,
-                        const sandbox::Policy& p) {
-  sandbox::Spec s;
-  s.binds = {{work, "/box", false}};
-  if (w == Writes::build_folder) s.binds.push_back({work + "/build", "/box/build", true});
-  s.binds.push_back({in.runtime_dir, "/glgrade/runtime", false});
-  s.binds.push_back({in.include_dir, "/glgrade/include", false});
-  if (!in.vrml_renderer.empty())
-    s.binds.push_back({fs::path(in.vrml_renderer).parent_path().string(), "/glgrade/vrml", false});
-  s.env = {"PATH=/usr/bin:/bin", "LANG=C.UTF-8", "LC_ALL=C.UTF-8",
-           // llvmpipe: rasterise on the program's own thread (deterministic, few threads),
-           // no shader cache on disk, small malloc arenas (it dies under a tight address space).
-           // GALLIVM_PERF=nopt skips LLVM's IR passes on each shader variant: the JIT was most of
-           // a lab program's run (65 -> 42 ms for patrat.c), and all 71 reference C programs
-           // draw byte-identical frames with and without it (bench/run/README.md).
-           "LP_NUM_THREADS=0", "MESA_SHADER_CACHE_DISABLE=true", "GALLIUM_DRIVER=llvmpipe",
-           "GALLIVM_PERF=nopt", "MALLOC_ARENA_MAX=2"};
-  // Sandboxed, the sandbox puts HOME and TMPDIR on the box's tmpfs; unsandboxed they are ours.
-  if (p.isolation == sandbox::Isolation::unsafe_none) {
-    s.env.push_back("HOME=" + v.box + "/home");
-    s.env.push_back("TMPDIR=" + v.box + "/tmp");
-  }
-  return s;
-}
-
-// The runner may already be gone (it crashed at start-up, or a limit killed it): the write
-// must not raise SIGPIPE in the host, and the runner's result then says what happened.
-void send_go(int fd, const std::string& line) {
-  sigset_t pipe_set, old;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
-  bool broke = ::write(fd, line.data(), line.size()) < 0 && errno == EPIPE;
-  if (broke) {
-    timespec zero{0, 0};
-    sigtimedwait(&pipe_set, nullptr, &zero);  // consume the pending SIGPIPE
-  }
-  pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  ::close(fd);
-}
-
-sandbox::Spec runner_spec(const View& v, const Staged& st, const Options& o) {
-  sandbox::Spec spec = base_spec(v, st.work, o.install, Writes::nothing, o.policy);
-  spec.limits = o.limits.run;
-  spec.cwd = v.box + "/src";
-  spec.outputs = {{1, kProgramOutputCap}, {2, kProgramOutputCap}, {3, kResultsCap}};
-  return spec;
 }
 
 json compile_failure(json j, const build::Outcome& b, double compile_ms, double total_ms) {
@@ -132,21 +67,41 @@ void add_timing(json& j, const Results& res, json timing) {
   j["timing"] = std::move(timing);
 }
 
-// A whole run of a --tcc runner: it compiles, then runs. Empty if tcc did not build the program
-// (then `why` says what tcc said, or how the runner ended before it said anything).
+// The line that gives a pooled runner its program (runner/main.cpp, "--warm").
+std::string program_line(bool tcc, const Staged& st, const View& v, const std::string& so) {
+  json p = {{"tcc", tcc},
+            {"sources", st.sources},
+            {"include", {v.include}},
+            {"wrap_list", v.runtime + "/wrap.rsp"},
+            {"script", v.box + "/script.json"},
+            {"program", st.main_name},
+            {"so", so}};
+  return "program " + p.dump() + "\n";
+}
+
+// A whole run of a tcc-compiling runner: it compiles, then runs. Empty if tcc did not build the
+// program (then `why` says what tcc said, or how the runner ended before it said anything).
+// `warm`: a pooled runner to use, else one is started here.
 std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const Options& o,
-                                 double staging_ms, std::chrono::steady_clock::time_point t0,
-                                 std::string* why) {
-  sandbox::Spec spec = runner_spec(v, st, o);
-  spec.argv = {v.runtime + "/glgrade-runner", "--tcc", "--script", v.box + "/script.json",
-               "--program", st.main_name, "--include", v.include, "--wrap-list",
-               v.runtime + "/wrap.rsp"};
-  for (const std::string& s : st.sources) {
-    spec.argv.push_back("--source");
-    spec.argv.push_back(s);
-  }
+                                 WarmRunner* warm, double staging_ms,
+                                 std::chrono::steady_clock::time_point t0, std::string* why) {
   const auto tr = std::chrono::steady_clock::now();
-  sandbox::Result r = sandbox::run(spec, o.policy);
+  sandbox::Result r;
+  if (warm) {
+    warm->proc->restart_wall_clock();
+    send_line(warm->proc->stdin_fd(), program_line(true, st, v, ""));
+    r = warm->proc->wait();
+  } else {
+    sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
+    spec.argv = {v.runtime + "/glgrade-runner", "--tcc", "--script", v.box + "/script.json",
+                 "--program", st.main_name, "--include", v.include, "--wrap-list",
+                 v.runtime + "/wrap.rsp"};
+    for (const std::string& s : st.sources) {
+      spec.argv.push_back("--source");
+      spec.argv.push_back(s);
+    }
+    r = sandbox::run(spec, o.policy);
+  }
   const double run_ms = ms_since(tr);
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   if (!res.compile || res.compile->value("type", "") != "compiled") {
@@ -159,6 +114,7 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   }
   const double compile_ms = res.compile->value("ms", 0.0);
   j["compile"] = {{"ok", true}, {"compiler", "tcc"}, {"diagnostics", ""}, {"ms", compile_ms}};
+  j["runner"] = warm ? "pooled" : "started";
   const double writing_ms = report_run(j, r, res, o.out_dir);
   add_timing(j, res,
              {{"staging_ms", staging_ms},
@@ -169,15 +125,20 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   return j;
 }
 
-// gcc/g++ in the compile box while the runner starts in its own, then "go".
-json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, double staging_ms,
-                  std::chrono::steady_clock::time_point t0) {
-  sandbox::Spec spec = runner_spec(v, st, o);
-  spec.argv = {v.runtime + "/glgrade-runner", "--script", v.box + "/script.json", "--program",
-               st.main_name};
-  spec.stdin_pipe = true;
-  // The runner starts now, so that llvmpipe's start-up overlaps the compile.
-  std::unique_ptr<sandbox::Process> proc = sandbox::start(spec, o.policy);
+// gcc/g++ in the compile box, then the runner gets the .so: a pooled one, or one started here
+// before the compile so that llvmpipe's start-up overlaps it.
+json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, WarmRunner* warm,
+                  double staging_ms, std::chrono::steady_clock::time_point t0) {
+  std::unique_ptr<sandbox::Process> started;
+  sandbox::Process* proc = warm ? warm->proc.get() : nullptr;
+  if (!proc) {
+    sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
+    spec.argv = {v.runtime + "/glgrade-runner", "--script", v.box + "/script.json", "--program",
+                 st.main_name};
+    spec.stdin_pipe = true;
+    started = sandbox::start(spec, o.policy);
+    proc = started.get();
+  }
   const auto tc = std::chrono::steady_clock::now();
   build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
   build::Toolchain tc_view{v.include, v.runtime + "/pch", v.runtime};
@@ -196,7 +157,13 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, dou
     proc->wait();
     return compile_failure(std::move(j), b, compile_ms, ms_since(t0));
   }
-  send_go(proc->stdin_fd(), "go " + req.output + "\n");
+  j["runner"] = warm ? "pooled" : "started";
+  if (warm) {
+    proc->restart_wall_clock();
+    send_line(proc->stdin_fd(), program_line(false, st, v, req.output));
+  } else {
+    send_line(proc->stdin_fd(), "go " + req.output + "\n");
+  }
   const auto tr = std::chrono::steady_clock::now();
   sandbox::Result r = proc->wait();
   const double run_ms = ms_since(tr);
@@ -213,7 +180,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, dou
 
 json run_vrml(json j, const Staged& st, const View& v, const Options& o, double staging_ms,
               std::chrono::steady_clock::time_point t0) {
-  sandbox::Spec spec = runner_spec(v, st, o);
+  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
   spec.argv = {v.vrml, "--script", v.box + "/script.json", st.main_name};
   const auto tr = std::chrono::steady_clock::now();
   sandbox::Result r = sandbox::run(spec, o.policy);
@@ -244,7 +211,12 @@ StepLimits::StepLimits() {
 
 json run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  Staged st = stage(o.files, o.install.include_dir);  // throws InputError
+  const bool scene = std::any_of(o.files.begin(), o.files.end(), [](const std::string& f) {
+    return build::extension(f) == "wrl";
+  });
+  std::unique_ptr<WarmRunner> warm = o.pool && !scene ? o.pool->take() : nullptr;
+  Staged st = stage(o.files, o.install.include_dir, warm ? warm->work : "");  // InputError
+  if (warm) warm->work.clear();  // the Staged owns the folder now
   const double staging_ms = ms_since(t0);
   if (o.compiler == build::Compiler::tcc && !st.vrml && !st.tcc_unsuitable.empty())
     throw InputError("--compiler tcc cannot build this submission: " + st.tcc_unsuitable);
@@ -265,7 +237,9 @@ json run(const Options& o) {
 
   std::string tcc_said = st.tcc_unsuitable;
   if (o.compiler != build::Compiler::gcc && st.tcc_unsuitable.empty()) {
-    if (auto done = run_with_tcc(j, st, v, o, staging_ms, t0, &tcc_said)) return *done;
+    if (auto done = run_with_tcc(j, st, v, o, warm.get(), staging_ms, t0, &tcc_said))
+      return *done;
+    warm.reset();  // it has ended: gcc's build goes to a runner of its own
     if (o.compiler == build::Compiler::tcc) {
       j["compile"] = {{"ok", false}, {"compiler", "tcc"}, {"diagnostics", tcc_said}};
       j["verdict"] = "compile_error";
@@ -278,7 +252,7 @@ json run(const Options& o) {
   }
   // Why gcc builds it: recorded, so that what tcc cannot take is visible in the results.
   if (o.compiler != build::Compiler::gcc) j["compile"]["not_tcc"] = tcc_said;
-  return run_with_gcc(std::move(j), st, v, o, staging_ms, t0);
+  return run_with_gcc(std::move(j), st, v, o, warm.get(), staging_ms, t0);
 }
 
 }  // namespace glgrade::run

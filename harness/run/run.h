@@ -23,6 +23,8 @@ struct Install {
   static Install from_build();  // the build tree this binary belongs to (or $GLGRADE_INSTALL_*)
 };
 
+class RunnerPool;  // pool.h
+
 struct StepLimits {
   sandbox::Limits compile, run;
   StepLimits();
@@ -38,6 +40,8 @@ struct Options {
   // automatic: tcc for C when it can (build/compile.h), gcc otherwise and when tcc refuses;
   // gcc / tcc: that compiler only (tcc on C++ is bad input).
   build::Compiler compiler = build::Compiler::automatic;
+  // Runners started ahead of time (pool.h), or null: each run starts its own.
+  RunnerPool* pool = nullptr;
   Install install = Install::from_build();
 };
 

@@ -49,6 +49,8 @@ std::string read_file(const std::string& path, uint64_t cap) {
   return data;
 }
 
+}  // namespace
+
 std::string make_work_dir() {
   const char* tmp = std::getenv("TMPDIR");
   std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/glgrade-XXXXXX";
@@ -61,8 +63,6 @@ std::string make_work_dir() {
   }
   return templ;
 }
-
-}  // namespace
 
 Staged::Staged(Staged&& o) noexcept
     : work(std::move(o.work)),
@@ -81,7 +81,8 @@ Staged::~Staged() {
   fs::remove_all(work, ec);  // does not follow links the program may have planted
 }
 
-Staged stage(const std::vector<std::string>& files, const std::string& include_dir) {
+Staged stage(const std::vector<std::string>& files, const std::string& include_dir,
+             const std::string& work) {
   if (files.empty()) throw InputError("no files given");
   sandbox::UploadLimits limits;
   std::vector<sandbox::UploadedFile> uploads;
@@ -95,7 +96,7 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
     throw InputError(why);
 
   Staged st;
-  st.work = make_work_dir();
+  st.work = work.empty() ? make_work_dir() : work;
   for (const auto& u : uploads) {
     st.names.push_back(u.name);
     if (build::is_source(u.name)) st.sources.push_back(u.name);

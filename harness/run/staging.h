@@ -23,7 +23,13 @@ struct Staged {
   ~Staged();
 };
 
-// Throws InputError (run.h) naming the file and the rule it breaks.
-Staged stage(const std::vector<std::string>& files, const std::string& include_dir);
+// Throws InputError (run.h) naming the file and the rule it breaks. `work`: an empty folder
+// from make_work_dir() to stage into (a pooled runner's), or "" for a new one; the Staged
+// owns it either way.
+Staged stage(const std::vector<std::string>& files, const std::string& include_dir,
+             const std::string& work = "");
+
+// A fresh work folder: src/ build/ home/ tmp/, writable by the slot UIDs.
+std::string make_work_dir();
 
 }  // namespace glgrade::run

@@ -56,6 +56,7 @@ RunOut run(const Program& p) {
   }
   o.out_dir = dir + "/out";
   o.compiler = p.compiler;
+  o.pool = p.pool;
   o.policy.isolation =
       p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;
   RunOut r;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "build/compile.h"
+#include "run/run.h"
 
 namespace glgrade::testing {
 
@@ -32,6 +33,7 @@ struct Program {
   nlohmann::json script;                     // null: no script
   bool sandboxed = false;
   build::Compiler compiler = build::Compiler::automatic;
+  run::RunnerPool* pool = nullptr;
 };
 
 RunOut run(const Program& p);

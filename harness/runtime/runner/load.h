@@ -35,6 +35,10 @@ struct TccRequest {
   std::string wrap_list;  // the ld response file of --wrap=NAME lines (runtime/wrap.rsp)
 };
 
+// A pooled runner compiles the prefix header once while it waits: the first compile in a
+// process pays for tcc's own pages and the headers' (~13 ms against ~5 ms after).
+void warm_up_tcc(const std::vector<std::string>& include_dirs);
+
 // Compiles and relocates in memory. Symbols the wrap list names resolve to the runtime's
 // __wrap_NAME, as ld --wrap makes them for the gcc build, unless the program defines them.
 Loaded compile_with_tcc(const TccRequest& r);

@@ -65,6 +65,16 @@ std::vector<std::string> wrapped_names(const std::string& path, bool* ok) {
 
 }  // namespace
 
+void warm_up_tcc(const std::vector<std::string>& include_dirs) {
+  TCCState* s = tcc_new();
+  tcc_set_error_func(s, nullptr, [](void*, const char*) {});
+  tcc_set_output_type(s, TCC_OUTPUT_MEMORY);
+  tcc_set_options(s, "-w");
+  for (const std::string& d : include_dirs) tcc_add_include_path(s, d.c_str());
+  tcc_compile_string(s, "#include <glgrade_prefix.h>\n");
+  tcc_delete(s);
+}
+
 Loaded compile_with_tcc(const TccRequest& r) {
   Loaded l;
   bool ok = false;

@@ -33,7 +33,15 @@ double real_ms() {
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 }
-double g_t_start = real_ms(), g_t_compiled = 0, g_t_warm = 0, g_t_go = 0, g_t_loaded = 0;
+// Each phase lasts from the end of the one before (the first from the runner's start).
+double g_mark = real_ms();
+nlohmann::json g_phases = nlohmann::json::object();
+double phase(const char* name) {
+  const double now = real_ms(), ms = now - g_mark;
+  g_phases[name] = ms;
+  g_mark = now;
+  return ms;
+}
 
 // Registered before the student's code is loaded, so it runs after the program's own atexit
 // handlers; it then leaves at once: Mesa's and LLVM's teardown would cost tens of milliseconds
@@ -66,12 +74,8 @@ void send_end() {
         {"virtual_ms", now_ms()},
         {"frames_presented", frames_presented()},
         {"trace", {{"calls", trace::calls_json()}, {"begin_modes", trace::begin_modes_json()}}},
-        {"runner_ms",
-         {{"compile", g_t_compiled ? g_t_compiled - g_t_start : 0.0},
-          {"warm_up", g_t_warm - (g_t_compiled ? g_t_compiled : g_t_start)},
-          {"waiting_for_build", g_t_go - g_t_warm},
-          {"loading", g_t_loaded - g_t_go},
-          {"program", real_ms() - g_t_loaded}}}});
+        // A pooled runner's warm_up and wait come before its program is known.
+        {"runner_ms", (phase("program"), g_phases)}});
 }
 
 void finish_run(int exit_code) {
@@ -87,9 +91,11 @@ namespace {
 // and limits give the verdict (an #include of /dev/zero, a huge initialiser...).
 constexpr unsigned kTccSeconds = 5;
 
+// What to run. From the command line (--tcc, or "go <so>" on stdin after the warm-up), or, for
+// a runner started ahead of time (--warm), from one JSON line on stdin once the work is known.
 struct Args {
-  std::string script, program = "program", wrap_list;
-  bool tcc = false;
+  std::string script, program = "program", wrap_list, so;
+  bool tcc = false, warm = false;
   std::vector<std::string> sources, include_dirs;
 };
 
@@ -97,8 +103,8 @@ Args parse_args(int argc, char** argv) {
   Args a;
   for (int i = 1; i < argc; ++i) {
     std::string k = argv[i];
-    if (k == "--tcc") {
-      a.tcc = true;
+    if (k == "--tcc" || k == "--warm") {
+      (k == "--tcc" ? a.tcc : a.warm) = true;
       continue;
     }
     if (i + 1 >= argc) break;
@@ -112,16 +118,50 @@ Args parse_args(int argc, char** argv) {
   return a;
 }
 
+// "program {json}": the host's own line (the student's code has not run yet).
+bool read_program_line(Args* a) {
+  const std::string line = read_control_line();
+  if (line.rfind("program ", 0) != 0) return false;
+  nlohmann::json j = nlohmann::json::parse(line.substr(8), nullptr, false);
+  if (!j.is_object()) return false;
+  a->tcc = j.value("tcc", false);
+  a->script = j.value("script", "");
+  a->program = j.value("program", "program");
+  a->wrap_list = j.value("wrap_list", "");
+  a->so = j.value("so", "");
+  a->sources = j.value("sources", std::vector<std::string>{});
+  a->include_dirs = j.value("include", std::vector<std::string>{});
+  return true;
+}
+
+bool load_script(const Args& a) {
+  if (a.script.empty()) return true;
+  try {
+    std::ifstream in(a.script);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    rt::load_script(glgrade::script::parse_text(ss.str()));
+    return true;
+  } catch (const std::exception& e) {
+    rt::fault("grader", std::string("runner: the host passed a bad script: ") + e.what());
+    return false;
+  }
+}
+
 glgrade::runner::Loaded compile_here(const Args& a) {
   alarm(kTccSeconds);  // SIGALRM ends the runner: the host sees no "compiled" and runs gcc
   glgrade::runner::Loaded l =
       glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list});
   alarm(0);
-  g_t_compiled = real_ms();
+  const double ms = phase("compile");
   if (l.ok)
-    rt::send({{"type", "compiled"}, {"compiler", "tcc"}, {"ms", g_t_compiled - g_t_start}});
+    rt::send({{"type", "compiled"}, {"compiler", "tcc"}, {"ms", ms}});
   else
     rt::send({{"type", "compile_failed"}, {"compiler", "tcc"}, {"diagnostics", l.error}});
+  if (!l.ok) {  // the host falls back to gcc, which gives the diagnostics
+    std::fflush(nullptr);
+    _exit(0);
+  }
   return l;
 }
 
@@ -131,49 +171,43 @@ int main(int argc, char** argv) {
   // Line-buffered before anything can print (constructors run at dlopen): what the program
   // printed survives a crash, as it would on a console.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  const Args args = parse_args(argc, argv);
-  try {
-    if (!args.script.empty()) {
-      std::ifstream in(args.script);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      rt::load_script(glgrade::script::parse_text(ss.str()));
-    }
-  } catch (const std::exception& e) {
-    rt::fault("grader", std::string("runner: the host passed a bad script: ") + e.what());
-    return 70;
-  }
-
+  Args args = parse_args(argc, argv);
   glgrade::runner::Loaded loaded;
-  if (args.tcc) {
-    loaded = compile_here(args);
-    if (!loaded.ok) {  // the host falls back to gcc, which gives the diagnostics
-      std::fflush(nullptr);
-      _exit(0);
+  if (args.warm) {
+    // Everything that does not depend on the program, while the runner waits in the pool.
+    rt::warm_up();
+    glgrade::runner::warm_up_tcc(args.include_dirs);
+    phase("warm_up");
+    if (!read_program_line(&args)) return 0;  // the pool is closing
+    phase("waiting_for_program");
+    args.warm = true;
+    if (!load_script(args)) return 70;
+    if (args.tcc) loaded = compile_here(args);
+  } else {
+    if (!load_script(args)) return 70;
+    if (args.tcc) loaded = compile_here(args);
+    rt::warm_up();
+    phase("warm_up");
+    if (!args.tcc) {
+      std::string line = read_control_line();
+      if (line.rfind("go ", 0) != 0) return 0;  // the host aborted (e.g. a compile error)
+      args.so = line.substr(3);
+      phase("waiting_for_build");
     }
   }
-  rt::warm_up();
-  g_t_warm = real_ms();
-
   if (!args.tcc) {
-    std::string line = read_control_line();
-    g_t_go = real_ms();
-    if (line.rfind("go ", 0) != 0) return 0;  // the host aborted (e.g. a compile error)
-    loaded = glgrade::runner::load_shared_object(line.substr(3));
+    loaded = glgrade::runner::load_shared_object(args.so);
     if (!loaded.ok) {
       rt::fault("program", loaded.error);
       return 1;
     }
-  } else {
-    g_t_go = g_t_warm;
   }
   on_exit(on_exit_hook, nullptr);
-  g_t_loaded = real_ms();
+  if (!args.tcc) phase("loading");
 
   static char arg0[256];
   std::snprintf(arg0, sizeof arg0, "%s", args.program.c_str());
-  static char* argv_[] = {arg0, nullptr};
-  static char* envp[] = {nullptr};
+  static char* argv_[] = {arg0, nullptr};  static char* envp[] = {nullptr};
   rt::enter_program();
   if (loaded.program.main) {
     loaded.program.main(1, argv_, envp);

@@ -1,0 +1,92 @@
+#include "pool.h"
+
+#include <filesystem>
+
+#include "staging.h"
+#include "steps.h"
+
+namespace glgrade::run {
+
+WarmRunner::~WarmRunner() {
+  proc.reset();  // a runner that still waits is killed with its box
+  if (!work.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(work, ec);
+  }
+}
+
+RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits,
+                       size_t size)
+    : install_(std::move(install)), policy_(policy), limits_(limits), size_(size) {}
+
+RunnerPool::~RunnerPool() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    closing_ = true;
+  }
+  wake_.notify_all();
+  if (filler_.joinable()) filler_.join();
+  ready_.clear();  // kills the waiting runners, removes their folders
+}
+
+void RunnerPool::refill_async() {
+  std::lock_guard<std::mutex> lock(mu_);
+  refill_wanted_ = true;
+  if (!filler_.joinable())
+    filler_ = std::thread([this] {
+      std::unique_lock<std::mutex> lock(mu_);
+      for (;;) {
+        wake_.wait(lock, [this] { return refill_wanted_ || closing_; });
+        if (closing_) return;
+        refill_wanted_ = false;
+        lock.unlock();
+        refill();
+        lock.lock();
+      }
+    });
+  wake_.notify_all();
+}
+
+std::unique_ptr<WarmRunner> RunnerPool::start_one() {
+  auto w = std::make_unique<WarmRunner>();
+  w->work = make_work_dir();
+  w->policy = policy_;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    w->policy.slot = policy_.slot + next_slot_;
+    next_slot_ = (next_slot_ + 1) % kSlots;
+  }
+  const View v = view_for(w->policy, w->work, install_);
+  sandbox::Spec spec = runner_spec(v, w->work, install_, w->policy, limits_);
+  spec.argv = {v.runtime + "/glgrade-runner", "--warm", "--include", v.include};
+  spec.stdin_pipe = true;
+  w->proc = sandbox::start(spec, w->policy);
+  return w;
+}
+
+std::unique_ptr<WarmRunner> RunnerPool::take() {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (ready_.empty()) return nullptr;
+  std::unique_ptr<WarmRunner> w = std::move(ready_.front());
+  ready_.pop_front();
+  return w;
+}
+
+void RunnerPool::refill() {
+  for (;;) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      if (ready_.size() >= size_) return;
+    }
+    std::unique_ptr<WarmRunner> w = start_one();
+    std::lock_guard<std::mutex> lock(mu_);
+    ready_.push_back(std::move(w));
+  }
+}
+
+size_t RunnerPool::waiting() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return ready_.size();
+}
+
+}  // namespace glgrade::run

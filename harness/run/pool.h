@@ -1,0 +1,69 @@
+// Runners started ahead of time. A warm runner has paid what does not depend on the program,
+// in its own box: process start-up, libLLVM's relocation (~60 ms of page faults on this kind of
+// VM), the OSMesa context and tcc's first compile. A run that takes one pays only for
+// compiling and running the program. For processes that grade more than once: the service's
+// workers, and `glgrade pool` behind the command line.
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <condition_variable>
+#include <thread>
+#include <string>
+
+#include "run.h"
+#include "sandbox/sandbox.h"
+
+namespace glgrade::run {
+
+struct WarmRunner {
+  std::string work;  // host work folder, /box to the runner; empty once a Staged owns it
+  std::unique_ptr<sandbox::Process> proc;
+  sandbox::Policy policy;  // the slot it runs in
+  WarmRunner() = default;
+  WarmRunner(const WarmRunner&) = delete;
+  WarmRunner& operator=(const WarmRunner&) = delete;
+  ~WarmRunner();  // kills it if it still waits; removes the work folder unless owned elsewhere
+};
+
+class RunnerPool {
+ public:
+  // `policy.slot` is the first of the slots the pool's runners rotate through.
+  RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size);
+  RunnerPool(const RunnerPool&) = delete;
+  RunnerPool& operator=(const RunnerPool&) = delete;
+
+  ~RunnerPool();
+
+  // A waiting runner, or null when none is ready (the run then starts its own).
+  std::unique_ptr<WarmRunner> take();
+  // Starts runners until `size` wait, from the calling thread, which must outlive them: a box
+  // dies with the thread that started it (bwrap --die-with-parent is the thread's
+  // PR_SET_PDEATHSIG).
+  void refill();
+  // The same from the pool's own thread, returning at once: for short-lived callers, after
+  // they have replied (off the run's critical path).
+  void refill_async();
+  size_t waiting();
+  const sandbox::Policy& policy() const { return policy_; }
+
+  static constexpr int kSlots = 8;  // slots a pool rotates through (a run holds one)
+
+ private:
+  std::unique_ptr<WarmRunner> start_one();
+
+  const Install install_;
+  const sandbox::Policy policy_;
+  const sandbox::Limits limits_;
+  const size_t size_;
+  std::mutex mu_;
+  std::deque<std::unique_ptr<WarmRunner>> ready_;
+  int next_slot_ = 0;
+  std::condition_variable wake_;
+  bool refill_wanted_ = false, closing_ = false;
+  std::thread filler_;  // started by the first refill_async()
+};
+
+}  // namespace glgrade::run
