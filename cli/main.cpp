@@ -4,14 +4,18 @@
 #include <string>
 
 #include "commands.h"
+#include "pool_daemon.h"
 
 namespace {
 void usage(FILE* f) {
   std::fputs(
       "usage:\n"
-      "  glgrade run FILE... [--script S.json] [--out DIR] [--compiler auto|gcc|tcc] [--no-sandbox]\n"
+      "  glgrade run FILE... [--script S.json] [--out DIR] [--compiler auto|gcc|tcc]\n"
+      "              [--no-pool] [--no-sandbox]\n"
       "      compile and run a lab program (or render a .wrl scene) under an event script;\n"
       "      writes DIR/NAME.png for each capture and DIR/run.json (default DIR: out)\n"
+      "  glgrade pool serve|stop|status\n"
+      "      the per-user daemon that keeps runners warm between runs (started by run)\n"
       "  glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]\n"
       "      compare two frames; prints the result as JSON\n",
       f);
@@ -26,6 +30,7 @@ int main(int argc, char** argv) {
   std::string cmd = argv[1];
   if (cmd == "run") return glgrade::cli::run_command(argc - 1, argv + 1);
   if (cmd == "compare") return glgrade::cli::compare_command(argc - 1, argv + 1);
+  if (cmd == "pool") return glgrade::cli::pool::pool_command(argc - 1, argv + 1);
   std::fprintf(stderr, "glgrade: unknown command \"%s\"\n", cmd.c_str());
   usage(stderr);
   return 2;

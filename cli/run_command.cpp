@@ -1,12 +1,15 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "commands.h"
+#include "pool_daemon.h"
 #include "run/run.h"
 
 namespace glgrade::cli {
@@ -21,6 +24,8 @@ int bad(const std::string& msg) {
 int run_command(int argc, char** argv) {
   run::Options o;
   std::string script_path;
+  const char* pool_env = std::getenv("GLGRADE_POOL");
+  bool use_pool = !(pool_env && std::string(pool_env) == "off");
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--script" || a == "--out") {
@@ -33,6 +38,8 @@ int run_command(int argc, char** argv) {
       } catch (const std::invalid_argument& e) {
         return bad(e.what());
       }
+    } else if (a == "--no-pool") {
+      use_pool = false;
     } else if (a == "--no-sandbox") {
       o.policy.isolation = sandbox::Isolation::unsafe_none;
     } else if (a.rfind("--", 0) == 0) {
@@ -59,18 +66,27 @@ int run_command(int argc, char** argv) {
         "glgrade run: WARNING: --no-sandbox runs the program with your own rights, without any\n"
         "isolation. Use it only for your own code.\n",
         stderr);
-  else
-    sandbox::start_availability_probe();  // beside the run; checked before results are kept
   nlohmann::json j;
+  bool pooled = false;
   try {
-    j = run::run(o);
+    if (use_pool) {
+      if (std::optional<nlohmann::json> r = pool::run_in_daemon(o)) {
+        j = std::move(*r);
+        pooled = true;
+      }
+    }
+    if (!pooled) {
+      if (o.policy.isolation != sandbox::Isolation::unsafe_none)
+        sandbox::start_availability_probe();  // beside the run; checked before results are kept
+      j = run::run(o);
+    }
   } catch (const run::InputError& e) {
     return bad(e.what());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glgrade run: internal error: %s\n", e.what());
     return 3;
   }
-  if (o.policy.isolation != sandbox::Isolation::unsafe_none)
+  if (!pooled && o.policy.isolation != sandbox::Isolation::unsafe_none)
     if (std::string missing = sandbox::check_available(); !missing.empty()) {
       std::fprintf(stderr,
                    "glgrade run: refusing to run untrusted code: the sandbox cannot be set up "
@@ -90,6 +106,8 @@ int run_command(int argc, char** argv) {
                j["captures"].size(), path.c_str());
   if (j.value("verdict", "") == "compile_error")
     std::fputs(j["compile"].value("diagnostics", "").c_str(), stderr);
+  // The next run finds warm runners (pool_daemon.h); this one has its results already.
+  if (use_pool && !pooled) pool::spawn_daemon(o.policy.isolation);
   return j.value("verdict", "") == "internal_error" ? 3 : 0;
 }
 

@@ -1,7 +1,7 @@
 # Runs every program of reference_labs/ through `glgrade run` and checks what came back.
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 
-add_executable(labs_corpus_test labs_corpus_test.cpp)
+add_executable(labs_corpus_test labs_corpus_test.cpp pool_daemon_test.cpp)
 target_link_libraries(labs_corpus_test PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
                                                opencv_core opencv_imgcodecs)
 target_include_directories(labs_corpus_test PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -106,7 +106,9 @@ RunResult run_glgrade(const Program& p, const std::string& compiler = "") {
   fs::create_directories(r.out);
   std::vector<std::string> args = {GLGRADE_BIN, "run", p.source.string()};
   for (const auto& d : p.data) args.push_back(d.string());
-  args.insert(args.end(), {"--script", p.script.string(), "--out", r.out.string(), "--no-sandbox"});
+  // --no-pool: each run in-process, no daemon left behind (pool_daemon_test.cpp covers it).
+  args.insert(args.end(), {"--script", p.script.string(), "--out", r.out.string(), "--no-sandbox",
+                           "--no-pool"});
   if (!compiler.empty()) args.insert(args.end(), {"--compiler", compiler});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
