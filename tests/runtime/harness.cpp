@@ -61,7 +61,13 @@ RunOut run(const Program& p) {
       p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;
   RunOut r;
   r.out_dir = o.out_dir;
-  r.run = run::run(o);
+  try {
+    r.run = run::run(o);
+  } catch (...) {  // bad input: the folder goes too
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    throw;
+  }
   for (const auto& c : r.run["captures"]) {
     std::string path = o.out_dir + "/" + c["file"].get<std::string>();
     auto in = OIIO::ImageInput::open(path);
