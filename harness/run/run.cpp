@@ -62,9 +62,19 @@ json compile_failure(json j, const build::Outcome& b, double compile_ms, double 
   return j;
 }
 
-void add_timing(json& j, const Results& res, json timing) {
+// The run's account (report.h) and the host's time split.
+json finish(json j, const sandbox::Result& r, const Results& res, const Options& o,
+            double staging_ms, double compile_ms, double run_ms,
+            std::chrono::steady_clock::time_point t0) {
+  const double writing_ms = report_run(j, r, res, o.out_dir);
+  json timing = {{"staging_ms", staging_ms},
+                 {"compile_ms", compile_ms},
+                 {"run_ms", run_ms},
+                 {"writing_ms", writing_ms},
+                 {"total_ms", ms_since(t0)}};
   if (res.end && res.end->contains("runner_ms")) timing["runner_ms"] = (*res.end)["runner_ms"];
   j["timing"] = std::move(timing);
+  return j;
 }
 
 // The line that gives a pooled runner its program (runner/main.cpp, "--warm").
@@ -115,14 +125,7 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   const double compile_ms = res.compile->value("ms", 0.0);
   j["compile"] = {{"ok", true}, {"compiler", "tcc"}, {"diagnostics", ""}, {"ms", compile_ms}};
   j["runner"] = warm ? "pooled" : "started";
-  const double writing_ms = report_run(j, r, res, o.out_dir);
-  add_timing(j, res,
-             {{"staging_ms", staging_ms},
-              {"compile_ms", compile_ms},
-              {"run_ms", run_ms},
-              {"writing_ms", writing_ms},
-              {"total_ms", ms_since(t0)}});
-  return j;
+  return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
 }
 
 // gcc/g++ in the compile box, then the runner gets the .so: a pooled one, or one started here
@@ -168,14 +171,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   sandbox::Result r = proc->wait();
   const double run_ms = ms_since(tr);
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
-  const double writing_ms = report_run(j, r, res, o.out_dir);
-  add_timing(j, res,
-             {{"staging_ms", staging_ms},
-              {"compile_ms", compile_ms},
-              {"run_ms", run_ms},
-              {"writing_ms", writing_ms},
-              {"total_ms", ms_since(t0)}});
-  return j;
+  return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
 }
 
 json run_vrml(json j, const Staged& st, const View& v, const Options& o, double staging_ms,
@@ -186,14 +182,7 @@ json run_vrml(json j, const Staged& st, const View& v, const Options& o, double 
   sandbox::Result r = sandbox::run(spec, o.policy);
   const double run_ms = ms_since(tr);
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
-  const double writing_ms = report_run(j, r, res, o.out_dir);
-  add_timing(j, res,
-             {{"staging_ms", staging_ms},
-              {"compile_ms", 0.0},
-              {"run_ms", run_ms},
-              {"writing_ms", writing_ms},
-              {"total_ms", ms_since(t0)}});
-  return j;
+  return finish(std::move(j), r, res, o, staging_ms, 0.0, run_ms, t0);
 }
 
 }  // namespace
