@@ -147,7 +147,8 @@ class Daemon {
         break;
       }
     }
-    while (active_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // replies finish
+    while (active_ > 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));  // replies finish
     std::lock_guard<std::mutex> lock(mu_);
     pools_.clear();  // kills the waiting runners and removes their folders
   }
@@ -203,8 +204,10 @@ int serve(int argc, char** argv) {
   sandbox::Isolation first = sandbox::Isolation::sandboxed;
   for (int i = 2; i + 1 < argc; i += 2) {
     std::string k = argv[i], v = argv[i + 1];
-    if (k == "--idle-seconds") idle = std::atof(v.c_str());
-    else if (k == "--ready-fd") ready_fd = std::atoi(v.c_str());
+    if (k == "--idle-seconds")
+      idle = std::atof(v.c_str());
+    else if (k == "--ready-fd")
+      ready_fd = std::atoi(v.c_str());
     else if (k == "--isolation")
       first = v == "none" ? sandbox::Isolation::unsafe_none : sandbox::Isolation::sandboxed;
   }
@@ -274,9 +277,8 @@ std::optional<json> run_in_daemon(const run::Options& o) {
   int fd = connect_to(socket_path());
   if (fd < 0) return std::nullopt;
   ::signal(SIGPIPE, SIG_IGN);
-  protocol::send(fd, {{"type", "run"},
-                      {"identity", identity(o.install)},
-                      {"options", options_json(o)}});
+  protocol::send(
+      fd, {{"type", "run"}, {"identity", identity(o.install)}, {"options", options_json(o)}});
   std::optional<json> r = read_message(fd);
   ::close(fd);
   if (!r) return std::nullopt;
@@ -309,8 +311,9 @@ int pool_command(int argc, char** argv) {
   std::string sub = argc > 1 ? argv[1] : "";
   if (sub == "serve") return serve(argc, argv);
   if (sub == "stop" || sub == "status") return request(sub.c_str());
-  std::fputs("usage: glgrade pool serve [--idle-seconds N] [--isolation sandboxed|none] | stop | status\n",
-             stderr);
+  std::fputs(
+      "usage: glgrade pool serve [--idle-seconds N] [--isolation sandboxed|none] | stop | status\n",
+      stderr);
   return 2;
 }
 

@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <optional>
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"

@@ -13,13 +13,16 @@
 
 namespace glgrade::sandbox {
 
-uid_t slot_uid(int slot) { return kSlotUidBase + static_cast<uid_t>(slot); }
+uid_t slot_uid(int slot) {
+  return kSlotUidBase + static_cast<uid_t>(slot);
+}
 
 std::vector<std::string> box_environment(const std::vector<std::string>& env) {
   std::vector<std::string> out;
   auto has = [&](const char* key) {
     std::string k = std::string(key) + "=";
-    return std::any_of(out.begin(), out.end(), [&](const std::string& e) { return e.rfind(k, 0) == 0; });
+    return std::any_of(out.begin(), out.end(),
+                       [&](const std::string& e) { return e.rfind(k, 0) == 0; });
   };
   for (const std::string& e : env) {
     if (e.rfind("MESA_SHADER_CACHE_DISABLE=", 0) == 0) continue;
@@ -112,22 +115,29 @@ namespace {
 // for safety (a box that cannot be made runs nothing); it only tells a grader fault from the
 // program's, which every sandboxed wait() checks (launcher.cpp).
 std::shared_future<std::string>& probe() {
-  static std::shared_future<std::string> f = std::async(std::launch::async, []() -> std::string {
-    if (::geteuid() != 0)
-      return "the sandbox runs each slot as its own UID and needs root to switch to it (running "
-             "as uid " + std::to_string(::geteuid()) + ")";
-    std::string err;
-    if (seccomp_program(&err).empty()) return "cannot build the seccomp filter: " + err;
-    return probe_namespaces(slot_uid(0), static_cast<gid_t>(slot_uid(0)));
-  }).share();
+  static std::shared_future<std::string> f =
+      std::async(std::launch::async, []() -> std::string {
+        if (::geteuid() != 0)
+          return "the sandbox runs each slot as its own UID and needs root to switch to it "
+                 "(running "
+                 "as uid " +
+                 std::to_string(::geteuid()) + ")";
+        std::string err;
+        if (seccomp_program(&err).empty()) return "cannot build the seccomp filter: " + err;
+        return probe_namespaces(slot_uid(0), static_cast<gid_t>(slot_uid(0)));
+      }).share();
   return f;
 }
 
 }  // namespace
 
-void start_availability_probe() { probe(); }
+void start_availability_probe() {
+  probe();
+}
 
-std::string check_available() { return probe().get(); }
+std::string check_available() {
+  return probe().get();
+}
 
 std::unique_ptr<Process> start(const Spec& spec, const Policy& policy) {
   Prepared p = policy.isolation == Isolation::unsafe_none ? prepare_unsafe(spec)
@@ -135,6 +145,8 @@ std::unique_ptr<Process> start(const Spec& spec, const Policy& policy) {
   return launch(spec, std::move(p));
 }
 
-Result run(const Spec& spec, const Policy& policy) { return start(spec, policy)->wait(); }
+Result run(const Spec& spec, const Policy& policy) {
+  return start(spec, policy)->wait();
+}
 
 }  // namespace glgrade::sandbox

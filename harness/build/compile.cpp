@@ -93,10 +93,9 @@ std::vector<std::string> command(const Request& r, const Toolchain& t) {
   }
   // -Bsymbolic: the program's own functions and globals are the ones its code uses, as in the
   // executable Visual C linked; without it libc's sync, index or usleep would interpose them.
-  cmd.insert(cmd.end(),
-             {"-xnone", "-shared", "-Wl,-Bsymbolic", "-Wl,@" + t.runtime_dir + "/wrap.rsp",
-              "-Wl,--no-undefined",
-              "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm", "-o", r.output});
+  cmd.insert(cmd.end(), {"-xnone", "-shared", "-Wl,-Bsymbolic",
+                         "-Wl,@" + t.runtime_dir + "/wrap.rsp", "-Wl,--no-undefined",
+                         "-L" + t.runtime_dir, "-lglgrade_runtime", "-lm", "-o", r.output});
   return cmd;
 }
 

@@ -15,8 +15,7 @@ WarmRunner::~WarmRunner() {
   }
 }
 
-RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits,
-                       size_t size)
+RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size)
     : install_(std::move(install)), policy_(policy), limits_(limits), size_(size) {}
 
 RunnerPool::~RunnerPool() {

@@ -5,13 +5,13 @@
 // workers, and `glgrade pool` behind the command line.
 #pragma once
 
+#include <condition_variable>
 #include <cstddef>
 #include <deque>
 #include <memory>
 #include <mutex>
-#include <condition_variable>
-#include <thread>
 #include <string>
+#include <thread>
 
 #include "run.h"
 #include "sandbox/sandbox.h"

@@ -103,8 +103,15 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
     r = warm->proc->wait();
   } else {
     sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
-    spec.argv = {v.runtime + "/glgrade-runner", "--tcc", "--script", v.box + "/script.json",
-                 "--program", st.main_name, "--include", v.include, "--wrap-list",
+    spec.argv = {v.runtime + "/glgrade-runner",
+                 "--tcc",
+                 "--script",
+                 v.box + "/script.json",
+                 "--program",
+                 st.main_name,
+                 "--include",
+                 v.include,
+                 "--wrap-list",
                  v.runtime + "/wrap.rsp"};
     for (const std::string& s : st.sources) {
       spec.argv.push_back("--source");
@@ -200,9 +207,8 @@ StepLimits::StepLimits() {
 
 json run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const bool scene = std::any_of(o.files.begin(), o.files.end(), [](const std::string& f) {
-    return build::extension(f) == "wrl";
-  });
+  const bool scene = std::any_of(o.files.begin(), o.files.end(),
+                                 [](const std::string& f) { return build::extension(f) == "wrl"; });
   std::unique_ptr<WarmRunner> warm = o.pool && !scene ? o.pool->take() : nullptr;
   Staged st = stage(o.files, o.install.include_dir, warm ? warm->work : "");  // InputError
   if (warm) warm->work.clear();  // the Staged owns the folder now
@@ -226,8 +232,7 @@ json run(const Options& o) {
 
   std::string tcc_said = st.tcc_unsuitable;
   if (o.compiler != build::Compiler::gcc && st.tcc_unsuitable.empty()) {
-    if (auto done = run_with_tcc(j, st, v, o, warm.get(), staging_ms, t0, &tcc_said))
-      return *done;
+    if (auto done = run_with_tcc(j, st, v, o, warm.get(), staging_ms, t0, &tcc_said)) return *done;
     warm.reset();  // it has ended: gcc's build goes to a runner of its own
     if (o.compiler == build::Compiler::tcc) {
       j["compile"] = {{"ok", false}, {"compiler", "tcc"}, {"diagnostics", tcc_said}};

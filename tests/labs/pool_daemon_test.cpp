@@ -78,8 +78,13 @@ class PoolDaemonTest : public testing::Test {
   }
   json run(const std::string& out, bool pool) {
     const std::string lab = std::string(REFERENCE_LABS_DIR) + "/lab02/";
-    std::vector<std::string> a = {GLGRADE_BIN, "run", lab + "patrat.c", "--script",
-                                  lab + "patrat.script.json", "--out", (dir_ / out).string(),
+    std::vector<std::string> a = {GLGRADE_BIN,
+                                  "run",
+                                  lab + "patrat.c",
+                                  "--script",
+                                  lab + "patrat.script.json",
+                                  "--out",
+                                  (dir_ / out).string(),
                                   "--no-sandbox"};
     if (!pool) a.push_back("--no-pool");
     EXPECT_EQ(wait_for(spawn(a)), 0);
@@ -108,8 +113,9 @@ TEST_F(PoolDaemonTest, PooledRunGivesTheSameFramesAsAnInProcessRun) {
 }
 
 TEST_F(PoolDaemonTest, BadInputIsReportedByTheCommandAsBadInput) {
-  std::vector<std::string> a = {GLGRADE_BIN, "run", (dir_ / "missing.c").string(), "--out",
-                                (dir_ / "x").string(), "--no-sandbox"};
+  std::vector<std::string> a = {
+      GLGRADE_BIN,           "run",         (dir_ / "missing.c").string(), "--out",
+      (dir_ / "x").string(), "--no-sandbox"};
   EXPECT_EQ(wait_for(spawn(a)), 2);
 }
 

@@ -8,12 +8,15 @@
 namespace glgrade::testing {
 namespace {
 
-const std::string kRedSquare = aux_program(
-    "", "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glColor3f(1,0,0);\n"
-        "glRectf(50, 50, 150, 150); glFlush();",
-    "");
+const std::string kRedSquare =
+    aux_program("",
+                "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glColor3f(1,0,0);\n"
+                "glRectf(50, 50, 150, 150); glFlush();",
+                "");
 
-std::string compiler_of(const RunOut& r) { return r.run["compile"].value("compiler", ""); }
+std::string compiler_of(const RunOut& r) {
+  return r.run["compile"].value("compiler", "");
+}
 
 TEST(CompilerChoiceTest, PlainCIsBuiltInMemoryByTcc) {
   RunOut r = run({{{"patrat.c", kRedSquare}}});
@@ -31,11 +34,13 @@ TEST(CompilerChoiceTest, CxxIsBuiltByGccAndSaysWhy) {
 
 TEST(CompilerChoiceTest, ConstructorAttributeGoesToGccWhichRunsIt) {
   // tcc's in-memory output would never call the constructor; gcc's dlopen does.
-  RunOut r = run({{{"patrat.c", "static int g_red;\n"
-                                "__attribute__((constructor)) static void init(void) { g_red = 1; }\n" +
-                                    aux_program("", "glClearColor(g_red,0,0,1); "
-                                                    "glClear(GL_COLOR_BUFFER_BIT); glFlush();",
-                                                "")}}});
+  RunOut r = run({{{"patrat.c",
+                    "static int g_red;\n"
+                    "__attribute__((constructor)) static void init(void) { g_red = 1; }\n" +
+                        aux_program("",
+                                    "glClearColor(g_red,0,0,1); "
+                                    "glClear(GL_COLOR_BUFFER_BIT); glFlush();",
+                                    "")}}});
   EXPECT_EQ(compiler_of(r), "gcc");
   EXPECT_NE(r.run["compile"].value("not_tcc", "").find("constructor"), std::string::npos);
   EXPECT_EQ(r.frames.at("initial").at(10, 10), (std::array<int, 3>{255, 0, 0}));
@@ -43,9 +48,10 @@ TEST(CompilerChoiceTest, ConstructorAttributeGoesToGccWhichRunsIt) {
 
 TEST(CompilerChoiceTest, WhatTccCannotCompileGccBuildsAndTheRunSaysTccsReason) {
   // Nested functions are a GNU extension tcc does not have.
-  RunOut r = run({{{"patrat.c", aux_program("", "int red(void) { return 1; }\n"
-                                                "glClearColor(red(),0,0,1); "
-                                                "glClear(GL_COLOR_BUFFER_BIT); glFlush();",
+  RunOut r = run({{{"patrat.c", aux_program("",
+                                            "int red(void) { return 1; }\n"
+                                            "glClearColor(red(),0,0,1); "
+                                            "glClear(GL_COLOR_BUFFER_BIT); glFlush();",
                                             "")}}});
   EXPECT_EQ(compiler_of(r), "gcc") << r.run.dump(2);
   EXPECT_EQ(r.run["verdict"], "ok");
@@ -75,14 +81,16 @@ TEST(CompilerChoiceTest, CallToAMissingFunctionIsALinkErrorNamingIt) {
 TEST(CompilerChoiceTest, ProgramsOwnFunctionsAndGlobalsWinOverLibcNames) {
   // usleep is redirected to the virtual clock only where the program does not define it; sync
   // is a libc function, here a student's global. Either build must use the program's own.
-  const std::string src = "#include <GL/glaux.h>\n"
-                          "static int g_calls;\n"
-                          "double sync = 0.25;\n"
-                          "int usleep(unsigned us) { g_calls++; return 0; }\n" +
-                          aux_program("", "usleep(5); sync = sync * 4;\n"
-                                          "glClearColor(g_calls > 0 && sync == 1.0, 0, 0, 1); "
-                                          "glClear(GL_COLOR_BUFFER_BIT); glFlush();",
-                                      "");
+  const std::string src =
+      "#include <GL/glaux.h>\n"
+      "static int g_calls;\n"
+      "double sync = 0.25;\n"
+      "int usleep(unsigned us) { g_calls++; return 0; }\n" +
+      aux_program("",
+                  "usleep(5); sync = sync * 4;\n"
+                  "glClearColor(g_calls > 0 && sync == 1.0, 0, 0, 1); "
+                  "glClear(GL_COLOR_BUFFER_BIT); glFlush();",
+                  "");
   for (auto c : {build::Compiler::tcc, build::Compiler::gcc}) {
     Program p{{{"patrat.c", src}}};
     p.compiler = c;

@@ -1,20 +1,22 @@
 // Runners started ahead of time: a pooled run must be indistinguishable from a started one,
 // whatever the program does, however long the runner waited.
+#include "run/pool.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <thread>
 
 #include "harness.h"
-#include "run/pool.h"
 
 namespace glgrade::testing {
 namespace {
 
-const std::string kRed = aux_program(
-    "", "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glColor3f(1,0,0);\n"
-        "glRectf(50, 50, 150, 150); glFlush();",
-    "");
+const std::string kRed =
+    aux_program("",
+                "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glColor3f(1,0,0);\n"
+                "glRectf(50, 50, 150, 150); glFlush();",
+                "");
 
 run::RunnerPool make_pool(sandbox::Isolation iso, double wall_seconds = 20) {
   sandbox::Policy p;
@@ -63,7 +65,8 @@ TEST_P(PoolTest, WallTimeCountsFromTheProgramNotFromTheRunnersStart) {
 TEST_P(PoolTest, WhatTccRefusesStillGetsGccAndItsDiagnostics) {
   run::RunnerPool pool = make_pool(GetParam());
   pool.refill();
-  Program p{{{"patrat.c", "void main(void) { int x = ; }\n"}}, nullptr,
+  Program p{{{"patrat.c", "void main(void) { int x = ; }\n"}},
+            nullptr,
             GetParam() == sandbox::Isolation::sandboxed};
   p.pool = &pool;
   RunOut r = run(p);

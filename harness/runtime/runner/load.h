@@ -5,10 +5,10 @@
 // Either way the entry points are found the same way and nothing of the student's runs yet.
 #pragma once
 
+#include <GL/glaux.h>
+
 #include <string>
 #include <vector>
-
-#include <GL/glaux.h>
 
 namespace glgrade::runner {
 

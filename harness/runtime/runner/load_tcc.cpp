@@ -111,7 +111,8 @@ Loaded compile_with_tcc(const TccRequest& r) {
   }
   diag.quiet = true;
   for (const std::string& name : wrapped)
-    if (void* w = dlsym(RTLD_DEFAULT, ("__wrap_" + name).c_str())) tcc_add_symbol(s, name.c_str(), w);
+    if (void* w = dlsym(RTLD_DEFAULT, ("__wrap_" + name).c_str()))
+      tcc_add_symbol(s, name.c_str(), w);
   diag.quiet = false;
   if (tcc_relocate(s, TCC_RELOCATE_AUTO) < 0) {
     l.error = diag.text;

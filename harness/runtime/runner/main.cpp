@@ -109,11 +109,16 @@ Args parse_args(int argc, char** argv) {
     }
     if (i + 1 >= argc) break;
     std::string v = argv[++i];
-    if (k == "--script") a.script = v;
-    else if (k == "--program") a.program = v;
-    else if (k == "--source") a.sources.push_back(v);
-    else if (k == "--include") a.include_dirs.push_back(v);
-    else if (k == "--wrap-list") a.wrap_list = v;
+    if (k == "--script")
+      a.script = v;
+    else if (k == "--program")
+      a.program = v;
+    else if (k == "--source")
+      a.sources.push_back(v);
+    else if (k == "--include")
+      a.include_dirs.push_back(v);
+    else if (k == "--wrap-list")
+      a.wrap_list = v;
   }
   return a;
 }
@@ -207,14 +212,15 @@ int main(int argc, char** argv) {
 
   static char arg0[256];
   std::snprintf(arg0, sizeof arg0, "%s", args.program.c_str());
-  static char* argv_[] = {arg0, nullptr};  static char* envp[] = {nullptr};
+  static char* argv_[] = {arg0, nullptr};
+  static char* envp[] = {nullptr};
   rt::enter_program();
   if (loaded.program.main) {
     loaded.program.main(1, argv_, envp);
   } else if (loaded.program.win_main) {
     static char cmdline[] = "";
-    loaded.program.win_main(
-        auxGetHWND() ? reinterpret_cast<HINSTANCE>(auxGetHWND()) : nullptr, nullptr, cmdline, 1);
+    loaded.program.win_main(auxGetHWND() ? reinterpret_cast<HINSTANCE>(auxGetHWND()) : nullptr,
+                            nullptr, cmdline, 1);
   } else {
     rt::fault("program", "no main function: the program needs main() or WinMain()");
     return 1;
