@@ -28,7 +28,7 @@
 namespace glgrade::protocol {
 
 inline constexpr int kResultFd = 3;
-inline constexpr int kControlFd = 0;  // host -> child: one line "go <path>\n" (runner only)
+inline constexpr int kControlFd = 0;  // host -> runner: one line "program {json}\n"
 
 // Writes one message; returns false if the host went away. Blocking, retries short writes.
 inline bool write_all(int fd, const void* data, size_t n) {

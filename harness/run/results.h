@@ -25,7 +25,7 @@ struct Results {
   std::vector<Frame> frames;
   std::vector<std::string> logs;
   std::optional<nlohmann::json> script_done, end, stuck;
-  // "compiled" / "compile_failed" of a --tcc runner: only as the stream's first message, which
+  // "compiled" / "compile_failed" of a runner compiling with tcc: only as the stream's first message, which
   // the runner writes before any of the student's code has run (later ones are ignored).
   std::optional<nlohmann::json> compile;
   std::vector<nlohmann::json> faults;

@@ -34,6 +34,16 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The program did not get to run.
+json not_run(json j, const std::string& verdict, const std::string& detail, json timing) {
+  j["verdict"] = verdict;
+  j["verdict_detail"] = detail;
+  j["outcome"] = "not_run";
+  j["captures"] = json::array();
+  j["timing"] = std::move(timing);
+  return j;
+}
+
 json compile_failure(json j, const build::Outcome& b, double compile_ms, double total_ms) {
   std::string verdict = "compile_error", detail = "the program did not compile";
   switch (b.step.verdict) {
@@ -54,12 +64,8 @@ json compile_failure(json j, const build::Outcome& b, double compile_ms, double 
     default:
       break;
   }
-  j["verdict"] = verdict;
-  j["verdict_detail"] = detail;
-  j["outcome"] = "not_run";
-  j["captures"] = json::array();
-  j["timing"] = {{"compile_ms", compile_ms}, {"total_ms", total_ms}};
-  return j;
+  return not_run(std::move(j), verdict, detail,
+                 {{"compile_ms", compile_ms}, {"total_ms", total_ms}});
 }
 
 // The run's account (report.h) and the host's time split.
@@ -77,8 +83,20 @@ json finish(json j, const sandbox::Result& r, const Results& res, const Options&
   return j;
 }
 
-// The line that gives a pooled runner its program (runner/main.cpp, "--warm").
-std::string program_line(bool tcc, const Staged& st, const View& v, const std::string& so) {
+// The runner of this run: the pooled one, else one started now and kept in `started`.
+sandbox::Process* runner_for(WarmRunner* warm, std::unique_ptr<sandbox::Process>* started,
+                             const Staged& st, const View& v, const Options& o) {
+  if (warm) return warm->proc.get();
+  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
+  spec.argv = {v.runtime + "/glgrade-runner"};
+  spec.stdin_pipe = true;
+  *started = sandbox::start(spec, o.policy);
+  return started->get();
+}
+
+// Gives the runner its program (runner/main.cpp); a pooled runner's wall clock starts now.
+void give_program(sandbox::Process* runner, bool pooled, bool tcc, const Staged& st, const View& v,
+                  const std::string& so) {
   json p = {{"tcc", tcc},
             {"sources", st.sources},
             {"include", {v.include}},
@@ -86,7 +104,8 @@ std::string program_line(bool tcc, const Staged& st, const View& v, const std::s
             {"script", v.box + "/script.json"},
             {"program", st.main_name},
             {"so", so}};
-  return "program " + p.dump() + "\n";
+  if (pooled) runner->restart_wall_clock();
+  send_line(runner->stdin_fd(), "program " + p.dump() + "\n");
 }
 
 // A whole run of a tcc-compiling runner: it compiles, then runs. Empty if tcc did not build the
@@ -96,29 +115,10 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
                                  WarmRunner* warm, double staging_ms,
                                  std::chrono::steady_clock::time_point t0, std::string* why) {
   const auto tr = std::chrono::steady_clock::now();
-  sandbox::Result r;
-  if (warm) {
-    warm->proc->restart_wall_clock();
-    send_line(warm->proc->stdin_fd(), program_line(true, st, v, ""));
-    r = warm->proc->wait();
-  } else {
-    sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
-    spec.argv = {v.runtime + "/glgrade-runner",
-                 "--tcc",
-                 "--script",
-                 v.box + "/script.json",
-                 "--program",
-                 st.main_name,
-                 "--include",
-                 v.include,
-                 "--wrap-list",
-                 v.runtime + "/wrap.rsp"};
-    for (const std::string& s : st.sources) {
-      spec.argv.push_back("--source");
-      spec.argv.push_back(s);
-    }
-    r = sandbox::run(spec, o.policy);
-  }
+  std::unique_ptr<sandbox::Process> started;
+  sandbox::Process* proc = runner_for(warm, &started, st, v, o);
+  give_program(proc, warm != nullptr, true, st, v, "");
+  sandbox::Result r = proc->wait();
   const double run_ms = ms_since(tr);
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   if (!res.compile || res.compile->value("type", "") != "compiled") {
@@ -140,15 +140,7 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
 json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, WarmRunner* warm,
                   double staging_ms, std::chrono::steady_clock::time_point t0) {
   std::unique_ptr<sandbox::Process> started;
-  sandbox::Process* proc = warm ? warm->proc.get() : nullptr;
-  if (!proc) {
-    sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
-    spec.argv = {v.runtime + "/glgrade-runner", "--script", v.box + "/script.json", "--program",
-                 st.main_name};
-    spec.stdin_pipe = true;
-    started = sandbox::start(spec, o.policy);
-    proc = started.get();
-  }
+  sandbox::Process* proc = runner_for(warm, &started, st, v, o);
   const auto tc = std::chrono::steady_clock::now();
   build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
   build::Toolchain tc_view{v.include, v.runtime + "/pch", v.runtime};
@@ -168,12 +160,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
     return compile_failure(std::move(j), b, compile_ms, ms_since(t0));
   }
   j["runner"] = warm ? "pooled" : "started";
-  if (warm) {
-    proc->restart_wall_clock();
-    send_line(proc->stdin_fd(), program_line(false, st, v, req.output));
-  } else {
-    send_line(proc->stdin_fd(), "go " + req.output + "\n");
-  }
+  give_program(proc, warm != nullptr, false, st, v, req.output);
   const auto tr = std::chrono::steady_clock::now();
   sandbox::Result r = proc->wait();
   const double run_ms = ms_since(tr);
@@ -236,12 +223,8 @@ json run(const Options& o) {
     warm.reset();  // it has ended: gcc's build goes to a runner of its own
     if (o.compiler == build::Compiler::tcc) {
       j["compile"] = {{"ok", false}, {"compiler", "tcc"}, {"diagnostics", tcc_said}};
-      j["verdict"] = "compile_error";
-      j["verdict_detail"] = "the program did not compile";
-      j["outcome"] = "not_run";
-      j["captures"] = json::array();
-      j["timing"] = {{"total_ms", ms_since(t0)}};
-      return j;
+      return not_run(std::move(j), "compile_error", "the program did not compile",
+                     {{"total_ms", ms_since(t0)}});
     }
   }
   // Why gcc builds it: recorded, so that what tcc cannot take is visible in the results.

@@ -1,11 +1,11 @@
 // glgrade-runner: the process the student's code runs in.
 //
-// Two ways in (load.h). With --tcc, the runner compiles the C sources itself in memory, reports
-// "compiled" or "compile_failed" before anything of the student's runs, then opens the window.
-// Without, the host starts it before gcc has even begun: it pays OSMesa/llvmpipe start-up, then
-// waits on its control pipe for "go <student.so>" and loads that. Either way it then calls the
-// program's main (or WinMain). Everything it reports goes through the results channel
-// (harness/protocol/channel.h); the host decides the outcome.
+// It pays OSMesa/llvmpipe start-up first, then waits on its control pipe for its program (one
+// "program {json}" line, below). Two ways in (load.h): tcc compiles the C sources in memory and
+// the runner reports "compiled" or "compile_failed" before anything of the student's runs; or it
+// loads the student.so gcc built. Then it calls the program's main (or WinMain). Everything it
+// reports goes through the results channel (harness/protocol/channel.h); the host decides the
+// outcome.
 #include <time.h>
 #include <unistd.h>
 
@@ -91,39 +91,16 @@ namespace {
 // and limits give the verdict (an #include of /dev/zero, a huge initialiser...).
 constexpr unsigned kTccSeconds = 5;
 
-// What to run. From the command line (--tcc, or "go <so>" on stdin after the warm-up), or, for
-// a runner started ahead of time (--warm), from one JSON line on stdin once the work is known.
+// What to run: one line "program {json}" on stdin, the host's own (the student's code has not
+// run yet). The host writes it at once for tcc, after the compile for gcc, and when a run takes
+// the runner for a pooled one (--warm); the runner has made its context meanwhile.
 struct Args {
   std::string script, program = "program", wrap_list, so;
-  bool tcc = false, warm = false;
+  bool tcc = false;
   std::vector<std::string> sources, include_dirs;
 };
 
-Args parse_args(int argc, char** argv) {
-  Args a;
-  for (int i = 1; i < argc; ++i) {
-    std::string k = argv[i];
-    if (k == "--tcc" || k == "--warm") {
-      (k == "--tcc" ? a.tcc : a.warm) = true;
-      continue;
-    }
-    if (i + 1 >= argc) break;
-    std::string v = argv[++i];
-    if (k == "--script")
-      a.script = v;
-    else if (k == "--program")
-      a.program = v;
-    else if (k == "--source")
-      a.sources.push_back(v);
-    else if (k == "--include")
-      a.include_dirs.push_back(v);
-    else if (k == "--wrap-list")
-      a.wrap_list = v;
-  }
-  return a;
-}
-
-// "program {json}": the host's own line (the student's code has not run yet).
+// False when the host wrote something else or closed the pipe: a compile error, the pool closing.
 bool read_program_line(Args* a) {
   const std::string line = read_control_line();
   if (line.rfind("program ", 0) != 0) return false;
@@ -172,43 +149,33 @@ glgrade::runner::Loaded compile_here(const Args& a) {
 
 }  // namespace
 
+// glgrade-runner [--warm --include DIR]: --warm for a pooled runner, which also compiles the
+// prefix header once while it waits.
 int main(int argc, char** argv) {
   // Line-buffered before anything can print (constructors run at dlopen): what the program
   // printed survives a crash, as it would on a console.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
-  Args args = parse_args(argc, argv);
+  // Everything that does not depend on the program.
+  rt::warm_up();
+  if (argc == 4 && !std::strcmp(argv[1], "--warm") && !std::strcmp(argv[2], "--include"))
+    glgrade::runner::warm_up_tcc({argv[3]});
+  phase("warm_up");
+  Args args;
+  if (!read_program_line(&args)) return 0;
+  phase("waiting_for_program");
+  if (!load_script(args)) return 70;
   glgrade::runner::Loaded loaded;
-  if (args.warm) {
-    // Everything that does not depend on the program, while the runner waits in the pool.
-    rt::warm_up();
-    glgrade::runner::warm_up_tcc(args.include_dirs);
-    phase("warm_up");
-    if (!read_program_line(&args)) return 0;  // the pool is closing
-    phase("waiting_for_program");
-    args.warm = true;
-    if (!load_script(args)) return 70;
-    if (args.tcc) loaded = compile_here(args);
+  if (args.tcc) {
+    loaded = compile_here(args);
   } else {
-    if (!load_script(args)) return 70;
-    if (args.tcc) loaded = compile_here(args);
-    rt::warm_up();
-    phase("warm_up");
-    if (!args.tcc) {
-      std::string line = read_control_line();
-      if (line.rfind("go ", 0) != 0) return 0;  // the host aborted (e.g. a compile error)
-      args.so = line.substr(3);
-      phase("waiting_for_build");
-    }
-  }
-  if (!args.tcc) {
     loaded = glgrade::runner::load_shared_object(args.so);
     if (!loaded.ok) {
       rt::fault("program", loaded.error);
       return 1;
     }
+    phase("loading");
   }
   on_exit(on_exit_hook, nullptr);
-  if (!args.tcc) phase("loading");
 
   static char arg0[256];
   std::snprintf(arg0, sizeof arg0, "%s", args.program.c_str());
