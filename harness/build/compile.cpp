@@ -52,12 +52,10 @@ const char* to_string(Compiler c) {
   }
 }
 
-std::string tcc_unsuitable(const std::vector<std::pair<std::string, std::string>>& texts) {
-  for (const auto& [name, text] : texts) {
-    if (is_cxx(name)) return name + " is C++";
-    for (const char* w : {"constructor", "__constructor__", "destructor", "__destructor__"})
-      if (has_identifier(text, w)) return name + " mentions " + std::string(w);
-  }
+std::string tcc_unsuitable(const std::string& name, const std::string& text) {
+  if (is_cxx(name)) return name + " is C++";
+  for (const char* w : {"constructor", "__constructor__", "destructor", "__destructor__"})
+    if (has_identifier(text, w)) return name + " mentions " + std::string(w);
   return "";
 }
 

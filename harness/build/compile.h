@@ -15,7 +15,6 @@
 #pragma once
 
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "sandbox/sandbox.h"
@@ -40,10 +39,10 @@ enum class Compiler { automatic, gcc, tcc };
 Compiler compiler_from_string(const std::string& s);  // "auto" | "gcc" | "tcc"; throws invalid_argument
 const char* to_string(Compiler c);
 
-// Why tcc must not build these files ("" if it may): a C++ source, or a constructor or
-// destructor attribute, which tcc's in-memory output would never run. `texts` are the
-// submission's code files (sources and headers), by name.
-std::string tcc_unsuitable(const std::vector<std::pair<std::string, std::string>>& texts);
+// Why tcc must not build the submission with this code file (source or header) ("" if it may):
+// it is C++, or it mentions a constructor or destructor attribute, which tcc's in-memory output
+// would never run.
+std::string tcc_unsuitable(const std::string& name, const std::string& text);
 
 std::string extension(const std::string& name);  // lower-case, without the dot
 bool is_source(const std::string& name);         // .c .cpp .cc .cxx (case-insensitive)

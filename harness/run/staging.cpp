@@ -112,10 +112,9 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
   }
   // Sources and headers are written as the compiler will see them, include spellings fixed.
   build::IncludeResolver resolver = build::make_resolver(st.names, {include_dir});
-  std::vector<std::pair<std::string, std::string>> code;
   for (auto& u : uploads) {
     if (!is_text_code(u.name)) continue;
-    code.emplace_back(u.name, u.data);
+    if (st.tcc_unsuitable.empty()) st.tcc_unsuitable = build::tcc_unsuitable(u.name, u.data);
     std::vector<build::IncludeFix> fixes;
     std::string text = build::fix_includes(u.data, resolver, &fixes);
     for (const auto& f : fixes)
@@ -123,7 +122,6 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
           {{"file", u.name}, {"line", f.line}, {"written", f.written}, {"used", f.resolved}});
     if (!fixes.empty()) u.data = std::move(text);
   }
-  st.tcc_unsuitable = build::tcc_unsuitable(code);
   const std::string src = st.work + "/src";
   int dirfd = ::open(src.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   std::string why = dirfd < 0 ? "cannot open " + src : sandbox::write_uploads(dirfd, uploads);

@@ -14,7 +14,7 @@ struct Staged {
   std::vector<std::string> sources;  // the C/C++ files among them
   std::string main_name;             // the first source, or the scene for VRML
   bool vrml = false;
-  std::string tcc_unsuitable;        // build::tcc_unsuitable of the code files
+  std::string tcc_unsuitable;        // build::tcc_unsuitable of the first code file it names
   nlohmann::json include_fixes = nlohmann::json::array();
 
   Staged() = default;
