@@ -11,6 +11,14 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# A developer's ccache, when there is one, makes rebuilds in several checkouts cheap (set
+# CCACHE_BASEDIR to the folder above them). CI has none and builds as before.
+find_program(GLGRADE_CCACHE ccache)
+if(GLGRADE_CCACHE)
+  set(CMAKE_C_COMPILER_LAUNCHER ${GLGRADE_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${GLGRADE_CCACHE})
+endif()
+
 # Our binaries link with lld: GNU ld spends ~10x longer on libOSMesa/libLLVM.
 add_link_options(-fuse-ld=lld)
 
