@@ -17,7 +17,15 @@ void usage(FILE* f) {
       "  glgrade pool serve|stop|status\n"
       "      the per-user daemon that keeps runners warm between runs (started by run)\n"
       "  glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]\n"
-      "      compare two frames; prints the result as JSON\n",
+      "      compare two frames; prints the result as JSON\n"
+      "  glgrade assignments [--lang ro|en] [--json]\n"
+      "      list every assignment id with its title\n"
+      "  glgrade grade --assignment ID FILE... [--out DIR] [--lang ro|en] [--format gradescope]\n"
+      "      grade a submission: DIR/grade.json, DIR/feedback.md, DIR/evidence/\n"
+      "  glgrade check [ID...] [-j N]\n"
+      "      check assignments: references, golden frames, variants (what CI runs)\n"
+      "  glgrade bless ID...\n"
+      "      rewrite the golden frame hashes of assignments after looking at the frames\n",
       f);
 }
 }  // namespace
@@ -31,6 +39,8 @@ int main(int argc, char** argv) {
   if (cmd == "run") return glgrade::cli::run_command(argc - 1, argv + 1);
   if (cmd == "compare") return glgrade::cli::compare_command(argc - 1, argv + 1);
   if (cmd == "pool") return glgrade::cli::pool::pool_command(argc - 1, argv + 1);
+  if (cmd == "grade" || cmd == "check" || cmd == "bless" || cmd == "assignments")
+    return glgrade::cli::grader_command(argc - 1, argv + 1);
   std::fprintf(stderr, "glgrade: unknown command \"%s\"\n", cmd.c_str());
   usage(stderr);
   return 2;

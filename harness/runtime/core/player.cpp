@@ -219,7 +219,7 @@ void take_capture(const std::string& name, double at_ms) {
         {"frame", frames_presented()},
         {"presented_ms", visible_since_ms()},
         {"state", std::move(state)},
-        {"trace", {{"calls", trace::calls_json()}, {"begin_modes", trace::begin_modes_json()}}}},
+        {"trace", trace::summary_json()}},
        img.rgba.data(), img.rgba.size());
 }
 

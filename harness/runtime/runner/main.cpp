@@ -73,7 +73,7 @@ void send_end() {
   send({{"type", "end"},
         {"virtual_ms", now_ms()},
         {"frames_presented", frames_presented()},
-        {"trace", {{"calls", trace::calls_json()}, {"begin_modes", trace::begin_modes_json()}}},
+        {"trace", trace::summary_json()},
         // A pooled runner's warm_up and wait come before its program is known.
         {"runner_ms", (phase("program"), g_phases)}});
 }

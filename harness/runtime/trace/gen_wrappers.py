@@ -34,6 +34,7 @@ NOT_EXPORTED = {
 # presents a single-buffered frame only once GL has finished drawing it).
 HOOKS = {
     "glBegin": ("pre", "::glgrade::trace::detail::note_begin({0});"),
+    "glClear": ("pre", "::glgrade::trace::detail::note_clear({0});"),
     "glFlush": ("post", "glgrade_rt_on_flush(0);"),
     "glFinish": ("post", "glgrade_rt_on_flush(1);"),
     # A window without AUX_ALPHA keeps its (always present) alpha at 1: see window.cpp.
@@ -246,6 +247,7 @@ def main():
                "extern std::uint64_t g_counts[kFunctionCount] "
                "__attribute__((visibility(\"hidden\")));\n"
                "void note_begin(unsigned mode) __attribute__((visibility(\"hidden\")));\n"
+               "void note_clear(unsigned mask) __attribute__((visibility(\"hidden\")));\n"
                "}  // namespace glgrade::trace::detail\n")
     write(os.path.join(args.out_dir, "trace_table.h"), table_h)
 

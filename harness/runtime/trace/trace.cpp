@@ -22,6 +22,15 @@ constexpr const char* kModeNames[] = {
 };
 constexpr unsigned kModeCount = std::size(kModeNames);
 std::uint64_t g_mode_counts[kModeCount];
+// glClear's buffer bits, counted per bit: "the depth buffer is never cleared" is a lab pitfall.
+constexpr struct {
+  unsigned bit;
+  const char* name;
+} kClearBits[] = {{0x4000, "GL_COLOR_BUFFER_BIT"},
+                  {0x0100, "GL_DEPTH_BUFFER_BIT"},
+                  {0x0200, "GL_ACCUM_BUFFER_BIT"},
+                  {0x0400, "GL_STENCIL_BUFFER_BIT"}};
+std::uint64_t g_clear_counts[std::size(kClearBits)];
 // Invalid modes are rare (a student passing GL_QUAD or a count by mistake): a map is fine here.
 std::map<unsigned, std::uint64_t> g_other_modes;
 
@@ -33,6 +42,11 @@ void note_begin(unsigned mode) {
   } else {
     ++g_other_modes[mode];
   }
+}
+
+void note_clear(unsigned mask) {
+  for (std::size_t i = 0; i < std::size(kClearBits); ++i)
+    if (mask & kClearBits[i].bit) ++g_clear_counts[i];
 }
 
 }  // namespace detail
@@ -62,8 +76,22 @@ nlohmann::json begin_modes_json() {
   return out;
 }
 
+nlohmann::json clear_bits_json() {
+  using namespace detail;
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < std::size(kClearBits); ++i)
+    if (g_clear_counts[i] != 0) out[kClearBits[i].name] = g_clear_counts[i];
+  return out;
+}
+
+nlohmann::json summary_json() {
+  return {{"calls", calls_json()}, {"begin_modes", begin_modes_json()},
+          {"clear_bits", clear_bits_json()}};
+}
+
 void reset() {
   using namespace detail;
+  std::fill(std::begin(g_clear_counts), std::end(g_clear_counts), 0);
   std::fill(std::begin(g_counts), std::end(g_counts), 0);
   std::fill(std::begin(g_mode_counts), std::end(g_mode_counts), 0);
   g_other_modes.clear();

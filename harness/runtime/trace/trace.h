@@ -20,6 +20,12 @@ nlohmann::json calls_json();
 // as its hexadecimal value ("0x000A").
 nlohmann::json begin_modes_json();
 
+// {"GL_DEPTH_BUFFER_BIT": 3, ...}: how many glClear calls included each buffer bit.
+nlohmann::json clear_bits_json();
+
+// {"calls": ..., "begin_modes": ..., "clear_bits": ...}: what the program called so far.
+nlohmann::json summary_json();
+
 // The fixed-function state labs care about, queried from the current context (one JSON object,
 // keys sorted). It reads glGetError first and reports it as "error" — which clears GL's error
 // flag — so call it where no later check of glGetError by the student's code is expected

@@ -1,0 +1,397 @@
+#include "conditions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <regex>
+#include <set>
+
+namespace glgrade::grade {
+using nlohmann::json;
+using K = Condition::Kind;
+
+namespace {
+
+const std::set<std::string> kBeginModes = {
+    "GL_POINTS",         "GL_LINES",        "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES",
+    "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS",     "GL_QUAD_STRIP", "GL_POLYGON"};
+const std::set<std::string> kClearBits = {"GL_COLOR_BUFFER_BIT", "GL_DEPTH_BUFFER_BIT",
+                                          "GL_ACCUM_BUFFER_BIT", "GL_STENCIL_BUFFER_BIT"};
+// The top-level keys of the state snapshot (harness/runtime/trace/snapshot.cpp).
+const std::set<std::string> kStateKeys = {
+    "error",         "enabled",      "lights",         "clip_planes",    "depth",
+    "cull_face_mode", "front_face",  "polygon_mode",   "shade_model",    "blend",
+    "light_model",   "material",     "color_material", "current_color",  "matrices",
+    "matrix_mode",   "viewport",     "clear_color",    "texture",        "point_size",
+    "line_width"};
+const std::set<std::string> kWindowKeys = {"double", "depth", "depth_bits", "stencil", "accum",
+                                           "alpha"};
+
+std::string list(const std::vector<std::string>& names, const char* sep = ", ") {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : sep) + ("`" + n + "`");
+  return s;
+}
+
+std::vector<std::string> names_of(const Node& n, const char* what,
+                                  const std::function<bool(const std::string&)>& valid) {
+  std::vector<std::string> names = n.strings();
+  if (names.empty()) n.fail(std::string("name at least one ") + what);
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (!valid(names[i]))
+      (n.json().is_array() ? n.at(i) : n).fail("\"" + names[i] + "\" is not a " + what);
+  return names;
+}
+
+bool gl_function(const std::string& s) {
+  static const std::regex re("(gl|glu|aux)[A-Z][A-Za-z0-9_]*");
+  return std::regex_match(s, re);
+}
+bool gl_token(const std::string& s) {
+  static const std::regex re("GL_[A-Z0-9_]+");
+  return std::regex_match(s, re);
+}
+
+// The value at a dotted path of the snapshot ("depth.func", "texture.wrap_s"), or null.
+const json* at_path(const json& root, const std::string& path) {
+  const json* v = &root;
+  std::size_t start = 0;
+  while (start <= path.size()) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (!v->is_object() || !v->contains(key)) return nullptr;
+    v = &(*v)[key];
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return v;
+}
+
+bool value_matches(const json& got, const json& want, double tol) {
+  if (got.is_number() && want.is_number())
+    return std::abs(got.get<double>() - want.get<double>()) <= tol + 1e-9;
+  if (got.is_array() && want.is_array()) {
+    if (got.size() != want.size()) return false;
+    for (std::size_t i = 0; i < got.size(); ++i)
+      if (!value_matches(got[i], want[i], tol)) return false;
+    return true;
+  }
+  return got == want;
+}
+
+std::string shown(const json& v) {
+  if (v.is_string()) return "`" + v.get<std::string>() + "`";
+  std::string s = v.dump();
+  return "`" + (s.size() > 80 ? s.substr(0, 77) + "..." : s) + "`";
+}
+
+// Where a condition reads: the capture's entry in its scenario's run.json, or null.
+const json* capture_entry(const TraceView& v, const std::string& name) {
+  const int s = v.rubric ? v.rubric->scenario_of(name) : -1;
+  if (s < 0 || s >= static_cast<int>(v.runs.size()) || !v.runs[s]) return nullptr;
+  const json& caps = v.runs[s]->contains("captures") ? (*v.runs[s])["captures"] : json::array();
+  for (const json& c : caps)
+    if (c.value("name", "") == name) return &c;
+  return nullptr;
+}
+
+// A count from the trace at `at` (or the most any scenario's run reached by its end).
+long long count(const TraceView& v, const std::string& at, const char* table,
+                const std::string& name) {
+  auto read = [&](const json& trace) -> long long {
+    if (!trace.contains(table) || !trace[table].contains(name)) return 0;
+    return trace[table][name].get<long long>();
+  };
+  if (!at.empty()) {
+    const json* c = capture_entry(v, at);
+    return c && c->contains("trace") ? read((*c)["trace"]) : 0;
+  }
+  long long most = 0;
+  for (const json* r : v.runs)
+    if (r && r->contains("trace")) most = std::max(most, read((*r)["trace"]));
+  return most;
+}
+
+Text at_suffix(const std::string& at) {
+  if (at.empty()) return {};
+  return {"(la captura `" + at + "`)", "(at capture `" + at + "`)"};
+}
+
+Text times(long long n) {
+  if (n == 1) return {"o dată", "once"};
+  return {"de " + std::to_string(n) + " ori", std::to_string(n) + " times"};
+}
+
+ConditionResult counted(const Condition& c, const TraceView& v, const char* table) {
+  long long n = 0;
+  for (const std::string& name : c.names) n += count(v, c.at, table, name);
+  ConditionResult r;
+  r.figure = n;
+  r.holds = n >= c.min && (!c.max || n <= *c.max);
+  const std::string what = list(c.names, " / ");
+  const Text subject = c.kind == K::called ? Text{what, what}
+                                           : Text{"glBegin cu " + what, "glBegin with " + what};
+  const Text t = times(n);
+  if (n == 0) {
+    r.observed = {subject.ro + " nu este apelat(ă) niciodată", subject.en + " is never called"};
+  } else if (n < c.min) {
+    r.observed = {subject.ro + " este apelat(ă) " + t.ro + ", cel puțin " + std::to_string(c.min) +
+                      " așteptat",
+                  subject.en + " is called " + t.en + ", at least " + std::to_string(c.min) +
+                      " expected"};
+  } else if (c.max && n > *c.max) {
+    r.observed = {subject.ro + " este apelat(ă) " + t.ro + ", cel mult " + std::to_string(*c.max) +
+                      " așteptat",
+                  subject.en + " is called " + t.en + ", at most " + std::to_string(*c.max) +
+                      " expected"};
+  } else {
+    r.observed = {subject.ro + " este apelat(ă) " + t.ro, subject.en + " is called " + t.en};
+  }
+  r.observed = r.observed + at_suffix(c.at);
+  return r;
+}
+
+ConditionResult cleared(const Condition& c, const TraceView& v) {
+  ConditionResult r;
+  r.holds = true;
+  json figs = json::object();
+  std::vector<std::string> missing;
+  for (const std::string& bit : c.names) {
+    const long long n = count(v, c.at, "clear_bits", bit);
+    figs[bit] = n;
+    if (n < c.min) missing.push_back(bit);
+  }
+  r.figure = figs;
+  r.holds = missing.empty();
+  if (!r.holds)
+    r.observed = {"`glClear` nu golește niciodată " + list(missing),
+                  "`glClear` never clears " + list(missing)};
+  else
+    r.observed = {"`glClear` golește " + list(c.names), "`glClear` clears " + list(c.names)};
+  r.observed = r.observed + at_suffix(c.at);
+  return r;
+}
+
+ConditionResult capability(const Condition& c, const TraceView& v) {
+  ConditionResult r;
+  const json* cap = capture_entry(v, c.at);
+  if (!cap || !cap->contains("state") || !(*cap)["state"].contains("enabled")) {
+    r.observed = {"captura `" + c.at + "` lipsește", "capture `" + c.at + "` is missing"};
+    return r;
+  }
+  const json& enabled = (*cap)["state"]["enabled"];
+  std::vector<std::string> wrong;
+  for (const std::string& n : c.names) {
+    const bool on = std::find(enabled.begin(), enabled.end(), json(n)) != enabled.end();
+    if (on != (c.kind == K::enabled)) wrong.push_back(n);
+  }
+  r.figure = enabled;
+  r.holds = wrong.empty();
+  const bool want_on = c.kind == K::enabled;
+  const std::vector<std::string>& shown_names = r.holds ? c.names : wrong;
+  const bool is_on = r.holds ? want_on : !want_on;
+  r.observed = {list(shown_names) + (is_on ? " activat(ă)" : " nu este activat(ă)") +
+                    " la captura `" + c.at + "`",
+                list(shown_names) + (is_on ? " enabled" : " not enabled") + " at capture `" +
+                    c.at + "`"};
+  return r;
+}
+
+ConditionResult state(const Condition& c, const TraceView& v) {
+  ConditionResult r;
+  const json* got = nullptr;
+  std::string where_ro, where_en;
+  if (c.kind == K::window) {
+    for (const json* run : v.runs)
+      if (run && run->contains("window")) {
+        got = at_path((*run)["window"], "display_mode." + c.path);
+        break;
+      }
+    where_ro = "fereastra (auxInitDisplayMode): `" + c.path + "`";
+    where_en = "the window (auxInitDisplayMode): `" + c.path + "`";
+  } else {
+    const json* cap = capture_entry(v, c.at);
+    if (cap && cap->contains("state")) got = at_path((*cap)["state"], c.path);
+    where_ro = "`" + c.path + "` la captura `" + c.at + "`";
+    where_en = "`" + c.path + "` at capture `" + c.at + "`";
+  }
+  std::string want;
+  for (const json& w : c.values) want += (want.empty() ? "" : " / ") + shown(w);
+  if (!got) {
+    r.observed = {where_ro + " nu a putut fi citit", where_en + " could not be read"};
+    return r;
+  }
+  r.figure = *got;
+  r.holds = std::any_of(c.values.begin(), c.values.end(),
+                        [&](const json& w) { return value_matches(*got, w, c.tolerance); });
+  if (r.holds)
+    r.observed = {where_ro + " este " + shown(*got), where_en + " is " + shown(*got)};
+  else
+    r.observed = {where_ro + " este " + shown(*got) + ", se așteaptă " + want,
+                  where_en + " is " + shown(*got) + ", expected " + want};
+  return r;
+}
+
+ConditionResult no_error(const Condition& c, const TraceView& v) {
+  ConditionResult r;
+  const json* cap = capture_entry(v, c.at);
+  const std::string err =
+      cap && cap->contains("state") ? (*cap)["state"].value("error", "?") : std::string("?");
+  r.figure = err;
+  r.holds = err == "GL_NO_ERROR";
+  if (r.holds)
+    r.observed = {"nicio eroare GL până la captura `" + c.at + "`",
+                  "no GL error by capture `" + c.at + "`"};
+  else
+    r.observed = {"GL a semnalat `" + err + "` până la captura `" + c.at + "`",
+                  "GL reported `" + err + "` by capture `" + c.at + "`"};
+  return r;
+}
+
+}  // namespace
+
+Condition parse_condition(const Node& n, const std::string& default_at) {
+  n.expect_object();
+  static const std::map<std::string, K> kinds = {
+      {"called", K::called},     {"begin_mode", K::begin_mode}, {"cleared", K::cleared},
+      {"enabled", K::enabled},   {"disabled", K::disabled},     {"state", K::state},
+      {"window", K::window},     {"no_gl_error", K::no_gl_error}, {"any_of", K::any_of},
+      {"all_of", K::all_of},     {"none_of", K::none_of}};
+  Condition c;
+  c.where = n.path();
+  std::string key;
+  for (const auto& [k, v] : kinds)
+    if (n.has(k.c_str())) {
+      if (!key.empty()) n.fail("one condition per object: both \"" + key + "\" and \"" + k + "\"");
+      key = k;
+      c.kind = v;
+    }
+  if (key.empty())
+    n.fail("a condition names one of called, begin_mode, cleared, enabled, disabled, state, "
+           "window, no_gl_error, any_of, all_of, none_of");
+  std::set<std::string> allowed = {key, "at"};
+  c.at = n.has("at") ? n["at"].id() : default_at;
+  const Node v = n[key.c_str()];
+  switch (c.kind) {
+    case K::called:
+      c.names = names_of(v, "GL, GLU or aux function name", gl_function);
+      allowed.insert({"min", "max"});
+      break;
+    case K::begin_mode:
+      c.names = names_of(v, "glBegin mode", [](const std::string& s) { return kBeginModes.count(s) > 0; });
+      allowed.insert({"min", "max"});
+      break;
+    case K::cleared:
+      c.names = names_of(v, "glClear bit", [](const std::string& s) { return kClearBits.count(s) > 0; });
+      allowed.insert("min");
+      break;
+    case K::enabled:
+    case K::disabled:
+      c.names = names_of(v, "GL capability (GL_...)", gl_token);
+      break;
+    case K::state:
+    case K::window: {
+      c.path = v.str();
+      const std::string top = c.path.substr(0, c.path.find('.'));
+      if (c.kind == K::state && !kStateKeys.count(top))
+        v.fail("\"" + c.path + "\": the state snapshot has no \"" + top + "\" (docs/rubrics.md)");
+      if (c.kind == K::window && !kWindowKeys.count(c.path))
+        v.fail("\"" + c.path + "\": one of double, depth, depth_bits, stencil, accum, alpha");
+      allowed.insert({"equals", "one_of", "tolerance"});
+      if (n.has("equals") == n.has("one_of")) n.fail("give \"equals\" or \"one_of\"");
+      if (n.has("equals"))
+        c.values = {n["equals"].json()};
+      else
+        for (const Node& x : n["one_of"].items()) c.values.push_back(x.json());
+      c.tolerance = n.number_or("tolerance", 0, 0, 1e9);
+      break;
+    }
+    case K::no_gl_error:
+      if (!v.boolean()) v.fail("write \"no_gl_error\": true");
+      break;
+    case K::any_of:
+    case K::all_of:
+    case K::none_of:
+      for (const Node& ch : v.items()) c.children.push_back(parse_condition(ch, c.at));
+      if (c.children.empty()) v.fail("at least one condition");
+      break;
+  }
+  n.expect_keys(allowed);
+  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared) {
+    c.min = n.integer_or("min", 1, 0, 1 << 30);
+    if (n.has("max")) c.max = n["max"].integer(0, 1 << 30);
+    if (c.max && *c.max < c.min) n.fail("max is below min");
+  }
+  const bool reads_state = c.kind == K::enabled || c.kind == K::disabled || c.kind == K::state ||
+                           c.kind == K::no_gl_error;
+  if (reads_state && c.at.empty())
+    n.fail("\"" + key + "\" reads the GL state at a capture: give \"at\" (here or on the criterion)");
+  return c;
+}
+
+ConditionResult evaluate(const Condition& c, const TraceView& v) {
+  switch (c.kind) {
+    case K::called: return counted(c, v, "calls");
+    case K::begin_mode: return counted(c, v, "begin_modes");
+    case K::cleared: return cleared(c, v);
+    case K::enabled:
+    case K::disabled: return capability(c, v);
+    case K::state:
+    case K::window: return state(c, v);
+    case K::no_gl_error: return no_error(c, v);
+    case K::any_of:
+    case K::all_of:
+    case K::none_of: {
+      ConditionResult r;
+      r.figure = json::array();
+      std::vector<ConditionResult> kids;
+      for (const Condition& ch : c.children) {
+        kids.push_back(evaluate(ch, v));
+        r.figure.push_back(kids.back().figure);
+      }
+      auto holds = [](const ConditionResult& k) { return k.holds; };
+      if (c.kind == K::any_of) r.holds = std::any_of(kids.begin(), kids.end(), holds);
+      if (c.kind == K::all_of) r.holds = std::all_of(kids.begin(), kids.end(), holds);
+      if (c.kind == K::none_of) r.holds = std::none_of(kids.begin(), kids.end(), holds);
+      // Say what decided it: the failing parts of all_of, every part of a failed any_of, the
+      // parts of none_of that hold.
+      for (const ConditionResult& k : kids) {
+        const bool tell = c.kind == K::any_of ? !r.holds || k.holds
+                          : c.kind == K::all_of ? r.holds || !k.holds
+                                                 : r.holds ? true : k.holds;
+        if (tell) r.observed = Text::join(r.observed, k.observed, "; ");
+      }
+      return r;
+    }
+  }
+  return {};
+}
+
+Text describe(const Condition& c) {
+  switch (c.kind) {
+    case K::called:
+      return {"se apelează " + list(c.names, " / "), "calls " + list(c.names, " / ")};
+    case K::begin_mode:
+      return {"glBegin cu " + list(c.names, " / "), "glBegin with " + list(c.names, " / ")};
+    case K::cleared:
+      return {"glClear cu " + list(c.names), "glClear with " + list(c.names)};
+    case K::enabled:
+      return {list(c.names) + " activat", list(c.names) + " enabled"};
+    case K::disabled:
+      return {list(c.names) + " dezactivat", list(c.names) + " disabled"};
+    case K::state:
+    case K::window:
+      return {"`" + c.path + "` = " + shown(c.values.front()),
+              "`" + c.path + "` = " + shown(c.values.front())};
+    case K::no_gl_error:
+      return {"nicio eroare GL", "no GL error"};
+    default: {
+      Text t;
+      for (const Condition& ch : c.children) t = Text::join(t, describe(ch), "; ");
+      return t;
+    }
+  }
+}
+
+}  // namespace glgrade::grade

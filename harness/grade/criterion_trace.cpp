@@ -1,0 +1,36 @@
+// Trace criteria: the program's GL calls, glBegin modes and GL state, required or forbidden.
+#include <cctype>
+
+#include "harness/grade/criteria.h"
+
+namespace glgrade::grade {
+using nlohmann::json;
+
+void grade_trace(const TraceSpec& spec, const TraceView& view, CriterionResult& out) {
+  int held = 0, total = 0;
+  Text wrong, right;
+  json figures = json::array();
+  auto note = [&](const Condition& c, bool forbidden) {
+    const ConditionResult r = evaluate(c, view);
+    const bool ok = forbidden ? !r.holds : r.holds;
+    ++total;
+    held += ok;
+    figures.push_back({{"where", c.where}, {"holds", ok}, {"value", r.figure}});
+    Text said = r.observed;
+    if (forbidden && !ok) said = {"nepermis aici: " + r.observed.ro, "not allowed here: " + r.observed.en};
+    (ok ? right : wrong) = Text::join(ok ? right : wrong, said, "; ");
+  };
+  for (const Condition& c : spec.require) note(c, false);
+  for (const Condition& c : spec.forbid) note(c, true);
+  const bool all = held == total;
+  const double fraction = spec.partial ? double(held) / total : (all ? 1.0 : 0.0);
+  out.points = points_for(fraction, out.max_points);
+  out.status = all ? Status::passed : out.points > 0 ? Status::partial : Status::failed;
+  out.figures = {{"conditions", figures}, {"held", held}, {"of", total}};
+  const Text& said = all ? right : wrong;
+  out.feedback = {said.ro.empty() ? "" : said.ro + ".", said.en.empty() ? "" : said.en + "."};
+  if (!out.feedback.ro.empty()) out.feedback.ro[0] = std::toupper(out.feedback.ro[0]);
+  if (!out.feedback.en.empty()) out.feedback.en[0] = std::toupper(out.feedback.en[0]);
+}
+
+}  // namespace glgrade::grade

@@ -1,0 +1,164 @@
+#include "pipeline.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "build/compile.h"
+#include "harness/compare/image_io.h"
+#include "harness/grade/references.h"
+
+namespace glgrade::grade {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string e = build::extension(path);
+  for (char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+const std::set<std::string> kSources = {"c", "cpp", "cc", "cxx"};
+const std::set<std::string> kHeaders = {"h", "hpp", "hh", "hxx"};
+const std::set<std::string> kAssets = {"bmp", "rgb", "rgba", "bw", "sgi", "txt", "dat"};
+const std::set<std::string> kBinaries = {"exe", "obj", "o", "dll", "so", "lib", "a", "pdb", "ilk",
+                                         "pch", "ncb", "res"};
+
+std::string accepted_list(const Rubric& r) {
+  if (r.kind == "vrml") return ".wrl";
+  return ".c, .cpp (sources), .h (headers), .bmp, .rgb (images)";
+}
+
+}  // namespace
+
+void check_submission(const Rubric& r, const std::vector<std::string>& files) {
+  if (files.empty())
+    throw run::InputError("no files given: hand in the program's source (" + accepted_list(r) + ")");
+  if (static_cast<int>(files.size()) > r.max_files)
+    throw run::InputError(std::to_string(files.size()) + " files: " + r.id + " takes at most " +
+                          std::to_string(r.max_files));
+  int sources = 0, scenes = 0;
+  for (const std::string& f : files) {
+    const std::string name = fs::path(f).filename().string();
+    const std::string e = lower_extension(f);
+    if (kBinaries.count(e))
+      throw run::InputError(name + ": a compiled file; hand in the source (" + accepted_list(r) +
+                            "), not what Visual C built from it");
+    if (r.kind == "vrml") {
+      if (e == "wrl") {
+        ++scenes;
+        continue;
+      }
+      if (kSources.count(e) || kHeaders.count(e))
+        throw run::InputError(name + ": " + r.id + " is a VRML assignment: hand in one .wrl scene");
+      if (!kAssets.count(e))
+        throw run::InputError(name + ": not a file of this assignment (accepted: .wrl)");
+      continue;
+    }
+    if (e == "wrl")
+      throw run::InputError(name + ": a VRML scene, but " + r.id +
+                            " is a C program: hand in the .c or .cpp file");
+    if (kSources.count(e)) {
+      ++sources;
+    } else if (!kHeaders.count(e) && !kAssets.count(e)) {
+      throw run::InputError(name + ": not a file of this assignment (accepted: " + accepted_list(r) +
+                            ")");
+    }
+  }
+  if (r.kind == "vrml" && scenes != 1)
+    throw run::InputError(scenes == 0 ? "no .wrl scene among the files"
+                                      : "more than one .wrl scene: hand in one");
+  if (r.kind == "glaux" && sources == 0)
+    throw run::InputError("no C or C++ source among the files (.c, .cpp): hand in the program");
+}
+
+ScenarioRun load_run(const std::string& dir, json run_json) {
+  ScenarioRun s;
+  for (const json& c : run_json.value("captures", json::array())) {
+    const std::string name = c.value("name", ""), file = c.value("file", "");
+    if (name.empty() || file.empty()) continue;
+    const std::string path = (fs::path(dir) / file).string();
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) continue;  // the host said why in run.json
+    try {
+      s.frames[name] = compare::load_rgba8(path);
+    } catch (const std::exception& e) {
+      throw GraderFault(std::string("cannot read a frame the run wrote: ") + e.what());
+    }
+    s.frame_files[name] = path;
+  }
+  s.run = std::move(run_json);
+  return s;
+}
+
+Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
+                   const std::string& out_dir, const Environment& env) {
+  Runs runs;
+  // The course's assets go with every run; a student's own file of the same name takes the
+  // asset's place (staging refuses two files of one name).
+  std::set<std::string> given;
+  for (const std::string& f : files) given.insert(fs::path(f).filename().string());
+  std::vector<std::string> all = files;
+  for (const std::string& a : r.assets)
+    if (!given.count(fs::path(a).filename().string())) all.push_back(a);
+  for (const Scenario& s : r.scenarios) {
+    run::Options o;
+    o.files = all;
+    o.script = s.script;
+    o.script_given = true;
+    o.out_dir = (fs::path(out_dir) / "runs" / s.id).string();
+    o.policy = env.policy;
+    o.limits = env.limits;
+    o.pool = env.pool;
+    o.install = env.install;
+    json j = env.run_program(o);  // run::InputError passes through: bad input
+    {
+      std::ofstream out(o.out_dir + "/run.json");
+      out << j.dump(1, ' ', false, json::error_handler_t::replace);
+    }
+    runs.scenarios.push_back(load_run(o.out_dir, std::move(j)));
+  }
+  return runs;
+}
+
+Graded grade_submission(const Rubric& r, const std::vector<std::string>& files,
+                        const std::string& out_dir, Lang lang, const Environment& env,
+                        const Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_submission(r, files);
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw run::InputError("cannot make the output folder " + out_dir + ": " + ec.message());
+  Graded g;
+  const auto tr = std::chrono::steady_clock::now();
+  const Runs reference = reference_runs(r, env);
+  const double ref_ms = ms_since(tr);
+  if (progress) progress("running");
+  const auto ts = std::chrono::steady_clock::now();
+  const Runs submission = run_scenarios(r, files, out_dir, env);
+  const double run_ms = ms_since(ts);
+  if (progress) progress("comparing");
+  const auto tg = std::chrono::steady_clock::now();
+  GradeOptions opts;
+  for (const Criterion& k : r.criteria)
+    if (const auto* im = std::get_if<ImageSpec>(&k.spec); im && !im->mask_path.empty())
+      opts.masks[k.id] = compare::load_rgba8(im->mask_path);
+  g.result = grade(r, submission, reference, opts);
+  const double grade_ms = ms_since(tg);
+  const auto tw = std::chrono::steady_clock::now();
+  g.grade_json = write_grade(out_dir, g.result, r, lang);
+  const double write_ms = ms_since(tw);
+  g.timing = {{"references_ms", ref_ms}, {"runs_ms", run_ms}, {"grading_ms", grade_ms},
+              {"writing_ms", write_ms}, {"total_ms", ms_since(t0)}};
+  if (progress) progress("graded");
+  return g;
+}
+
+}  // namespace glgrade::grade

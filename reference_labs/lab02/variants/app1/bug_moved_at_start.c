@@ -1,0 +1,107 @@
+/* Buggy variant of lab 2 app 1: the square does not start where patrat.c draws it (y starts at 50).
+ * Must lose initial. */
+/*
+ * Programul afiseaza un patrat pe care il translateaza
+ * pe axa x la apasarea sagetilor stanga, dreapta
+ * si pe axa y la apasarea sagetilor sus, jos (Aplicatia 1)
+ */
+#include "glos.h"
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/glaux.h>
+
+void myinit(void);
+void CALLBACK display(void);
+void CALLBACK myReshape(GLsizei w, GLsizei h);
+void CALLBACK MutaStanga(void);
+void CALLBACK MutaDreapta(void);
+void CALLBACK MutaSus(void);
+void CALLBACK MutaJos(void);
+
+static GLfloat x = 0, y = 50;
+
+void myinit(void)
+{
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+}
+
+void CALLBACK MutaStanga(void)
+{
+    x = x - 10;
+}
+
+void CALLBACK MutaDreapta(void)
+{
+    x = x + 10;
+}
+
+void CALLBACK MutaSus(void)
+{
+    y = y + 10;
+}
+
+void CALLBACK MutaJos(void)
+{
+    y = y - 10;
+}
+
+void CALLBACK display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    glLoadIdentity();
+    glTranslatef(x, y, 0.0);
+
+    glBegin(GL_QUADS);
+        glColor3f(1.0, 0.0, 0.0);
+        glVertex2f(20.0, 20.0);
+        glVertex2f(100.0, 20.0);
+        glVertex2f(100.0, 100.0);
+        glVertex2f(20.0, 100.0);
+    glEnd();
+
+    glFlush();
+}
+
+/*
+void CALLBACK myReshape(GLsizei w, GLsizei h)
+{
+    if (!h) return;
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-160.0, 160.0, -160.0, 160.0, -10.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+}
+*/
+
+void CALLBACK myReshape(GLsizei w, GLsizei h)
+{
+    if (!h) return;
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    if (w <= h)
+        glOrtho(-160.0, 160.0, -160.0 * (GLfloat)h / (GLfloat)w,
+                160.0 * (GLfloat)h / (GLfloat)w, -10.0, 10.0);
+    else
+        glOrtho(-160.0 * (GLfloat)w / (GLfloat)h,
+                160.0 * (GLfloat)w / (GLfloat)h, -160.0, 160.0, -10.0, 10.0);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+int main(int argc, char** argv)
+{
+    auxInitDisplayMode(AUX_SINGLE | AUX_RGB);
+    auxInitPosition(0, 0, 300, 200);
+    auxInitWindow("Un patrat");
+    myinit();
+    auxKeyFunc(AUX_LEFT, MutaStanga);
+    auxKeyFunc(AUX_RIGHT, MutaDreapta);
+    auxKeyFunc(AUX_UP, MutaSus);
+    auxKeyFunc(AUX_DOWN, MutaJos);
+    auxReshapeFunc(myReshape);
+    auxMainLoop(display);
+    return(0);
+}
