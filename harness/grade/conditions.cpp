@@ -1,6 +1,7 @@
 #include "conditions.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -130,8 +131,9 @@ ConditionResult counted(const Condition& c, const TraceView& v, const char* tabl
   r.figure = n;
   r.holds = n >= c.min && (!c.max || n <= *c.max);
   const std::string what = list(c.names, " / ");
-  const Text subject = c.kind == K::called ? Text{what, what}
-                                           : Text{"glBegin cu " + what, "glBegin with " + what};
+  const Text subject = c.kind == K::called  ? Text{what, what}
+                       : c.kind == K::nodes ? Text{"nodul VRML " + what, "VRML node " + what}
+                                            : Text{"glBegin cu " + what, "glBegin with " + what};
   const Text t = times(n);
   if (n == 0) {
     r.observed = {subject.ro + " nu este apelat(ă) niciodată", subject.en + " is never called"};
@@ -233,6 +235,47 @@ ConditionResult state(const Condition& c, const TraceView& v) {
   return r;
 }
 
+std::string sizes_text(const std::vector<int>& sizes) {
+  std::string s;
+  for (int n : sizes) s += (s.empty() ? "" : ", ") + std::to_string(n);
+  return "[" + s + "]";
+}
+
+ConditionResult face_set(const Condition& c, const TraceView& v) {
+  ConditionResult r;
+  json seen = json::array();
+  for (const json* run : v.runs) {
+    if (!run || !run->contains("trace")) continue;
+    for (const json& ifs : (*run)["trace"].value("indexed_face_sets", json::array())) {
+      std::vector<int> sizes = ifs.value("face_sizes", std::vector<int>{});
+      std::sort(sizes.begin(), sizes.end());
+      const int faces = ifs.value("faces", 0);
+      seen.push_back({{"faces", faces}, {"face_sizes", sizes}});
+      if ((!c.faces || *c.faces == faces) && (c.face_sizes.empty() || c.face_sizes == sizes))
+        r.holds = true;
+    }
+    break;  // a scene is the same in every scenario
+  }
+  r.figure = seen;
+  std::string want = c.faces ? std::to_string(*c.faces) + " faces" : std::string("faces");
+  std::string want_ro = c.faces ? std::to_string(*c.faces) + " fețe" : std::string("fețe");
+  if (!c.face_sizes.empty()) {
+    want += " with " + sizes_text(c.face_sizes) + " vertices";
+    want_ro += " cu " + sizes_text(c.face_sizes) + " vârfuri";
+  }
+  std::string got, got_ro;
+  for (const json& f : seen) {
+    got += (got.empty() ? "" : "; ") + std::to_string(f["faces"].get<int>()) + " faces " +
+           sizes_text(f["face_sizes"].get<std::vector<int>>());
+    got_ro += (got_ro.empty() ? "" : "; ") + std::to_string(f["faces"].get<int>()) + " fețe " +
+              sizes_text(f["face_sizes"].get<std::vector<int>>());
+  }
+  if (seen.empty()) got = "none", got_ro = "niciunul";
+  r.observed = {"IndexedFaceSet cu " + want_ro + (r.holds ? "" : ": scena are " + got_ro),
+                "IndexedFaceSet of " + want + (r.holds ? "" : ": the scene has " + got)};
+  return r;
+}
+
 ConditionResult no_error(const Condition& c, const TraceView& v) {
   ConditionResult r;
   const json* cap = capture_entry(v, c.at);
@@ -257,6 +300,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       {"called", K::called},     {"begin_mode", K::begin_mode}, {"cleared", K::cleared},
       {"enabled", K::enabled},   {"disabled", K::disabled},     {"state", K::state},
       {"window", K::window},     {"no_gl_error", K::no_gl_error}, {"any_of", K::any_of},
+      {"nodes", K::nodes},       {"face_set", K::face_set},
       {"all_of", K::all_of},     {"none_of", K::none_of}};
   Condition c;
   c.where = n.path();
@@ -269,7 +313,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
     }
   if (key.empty())
     n.fail("a condition names one of called, begin_mode, cleared, enabled, disabled, state, "
-           "window, no_gl_error, any_of, all_of, none_of");
+           "window, no_gl_error, nodes, face_set, any_of, all_of, none_of");
   std::set<std::string> allowed = {key, "at"};
   c.at = n.has("at") ? n["at"].id() : default_at;
   const Node v = n[key.c_str()];
@@ -310,6 +354,22 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
     case K::no_gl_error:
       if (!v.boolean()) v.fail("write \"no_gl_error\": true");
       break;
+    case K::nodes:
+      c.names = names_of(v, "VRML node type (Cylinder, IndexedFaceSet...)", [](const std::string& s) {
+        return !s.empty() && std::isupper(static_cast<unsigned char>(s[0]));
+      });
+      allowed.insert({"min", "max"});
+      break;
+    case K::face_set:
+      v.expect_keys({"faces", "face_sizes"});
+      if (auto f = v.get("faces")) c.faces = f->integer(1, 1 << 20);
+      if (auto sz = v.get("face_sizes"))
+        for (const Node& x : sz->items()) c.face_sizes.push_back(x.integer(3, 1 << 20));
+      std::sort(c.face_sizes.begin(), c.face_sizes.end());
+      if (!c.faces && c.face_sizes.empty()) v.fail("give faces and/or face_sizes");
+      if (c.faces && !c.face_sizes.empty() && *c.faces != static_cast<int>(c.face_sizes.size()))
+        v.fail("faces differs from the number of face_sizes");
+      break;
     case K::any_of:
     case K::all_of:
     case K::none_of:
@@ -318,7 +378,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       break;
   }
   n.expect_keys(allowed);
-  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared) {
+  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared || c.kind == K::nodes) {
     c.min = n.integer_or("min", 1, 0, 1 << 30);
     if (n.has("max")) c.max = n["max"].integer(0, 1 << 30);
     if (c.max && *c.max < c.min) n.fail("max is below min");
@@ -340,6 +400,8 @@ ConditionResult evaluate(const Condition& c, const TraceView& v) {
     case K::state:
     case K::window: return state(c, v);
     case K::no_gl_error: return no_error(c, v);
+    case K::nodes: return counted(c, v, "nodes");
+    case K::face_set: return face_set(c, v);
     case K::any_of:
     case K::all_of:
     case K::none_of: {
@@ -386,6 +448,10 @@ Text describe(const Condition& c) {
               "`" + c.path + "` = " + shown(c.values.front())};
     case K::no_gl_error:
       return {"nicio eroare GL", "no GL error"};
+    case K::nodes:
+      return {"nodul VRML " + list(c.names, " / "), "VRML node " + list(c.names, " / ")};
+    case K::face_set:
+      return {"un IndexedFaceSet anume", "a given IndexedFaceSet"};
     default: {
       Text t;
       for (const Condition& ch : c.children) t = Text::join(t, describe(ch), "; ");

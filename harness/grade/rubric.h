@@ -35,6 +35,8 @@ struct Condition {
     state,        // path into the state snapshot at `at` ("depth.func"), one of `values`
     window,       // key of run.json window.display_mode ("depth", "double"), one of `values`
     no_gl_error,  // the GL error flag at `at` is GL_NO_ERROR
+    nodes,        // VRML: names: node types; count in the scene summed, in [min, max]
+    face_set,     // VRML: some IndexedFaceSet has `faces` faces (of `face_sizes`, in any order)
     any_of,
     all_of,
     none_of,
@@ -47,6 +49,8 @@ struct Condition {
   std::vector<nlohmann::json> values;   // state / window: accepted values
   double tolerance = 0;                 // state: numbers (and arrays of numbers) within this
   std::vector<Condition> children;      // any_of / all_of / none_of
+  std::optional<int> faces;             // face_set
+  std::vector<int> face_sizes;          // face_set, sorted
   std::string at;                       // capture whose trace/state is read ("" = end of the run)
   std::string where;                    // key path in the rubric, for messages
 };
