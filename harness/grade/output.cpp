@@ -1,5 +1,6 @@
 #include "output.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -171,8 +172,12 @@ std::string feedback_markdown(const json& gj, Lang l) {
   }
   const std::string diag = gj.value("diagnostics", "");
   if (!diag.empty()) {
-    md += std::string("## ") + (ro ? "Mesajele compilatorului" : "Compiler messages") +
-          "\n\n```\n" + diag + (diag.back() == '\n' ? "" : "\n") + "```\n";
+    // A fence longer than any run of backticks in the compiler's text: nothing closes it early.
+    std::size_t longest = 0, run = 0;
+    for (char c : diag) longest = std::max(longest, run = c == '`' ? run + 1 : 0);
+    const std::string fence(std::max<std::size_t>(3, longest + 1), '`');
+    md += std::string("## ") + (ro ? "Mesajele compilatorului" : "Compiler messages") + "\n\n" +
+          fence + "\n" + diag + (diag.back() == '\n' ? "" : "\n") + fence + "\n";
   }
   return md;
 }

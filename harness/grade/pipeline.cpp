@@ -157,6 +157,7 @@ Graded grade_submission(const Rubric& r, const std::vector<std::string>& files,
   const double write_ms = ms_since(tw);
   g.timing = {{"references_ms", ref_ms}, {"runs_ms", run_ms}, {"grading_ms", grade_ms},
               {"writing_ms", write_ms}, {"total_ms", ms_since(t0)}};
+  std::ofstream(out_dir + "/timing.json") << g.timing.dump() << "\n";
   if (progress) progress("graded");
   return g;
 }

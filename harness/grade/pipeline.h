@@ -55,7 +55,8 @@ struct Graded {
   nlohmann::json timing;  // ms: runs, references, grading, writing, total
 };
 
-// The whole grade of one submission into out_dir (grade.json, feedback.md, evidence/, runs/).
+// The whole grade of one submission into out_dir (grade.json, feedback.md, evidence/, runs/,
+// timing.json).
 // Throws run::InputError (bad input) or GraderFault.
 Graded grade_submission(const Rubric& rubric, const std::vector<std::string>& files,
                         const std::string& out_dir, Lang lang, const Environment& env,

@@ -15,6 +15,7 @@ struct Text {
   std::string ro, en;
   const std::string& in(Lang l) const { return l == Lang::ro ? ro : en; }
   bool empty() const { return ro.empty() && en.empty(); }
+  bool operator==(const Text&) const = default;
   // Both languages joined with `sep` (empty parts skipped).
   Text operator+(const Text& o) const;
   static Text join(const Text& a, const Text& b, const std::string& sep = " ");
