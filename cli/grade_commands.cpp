@@ -117,12 +117,15 @@ int grade_command(int argc, char** argv) {
   } catch (const run::InputError& e) {
     return bad("grade", e.what());
   }
-  if (std::string missing = common.sandbox_missing(); !missing.empty())
-    return fault("grade", "refusing to run untrusted code: the sandbox cannot be set up here (" +
-                              missing + "); --no-sandbox only for your own program");
+  // The probe (~30 ms) runs beside the grade; a sandbox that cannot be set up makes the runs
+  // internal errors anyway, and the grade is refused below.
+  if (!common.no_sandbox) sandbox::start_availability_probe();
   try {
     const grade::Graded g =
         grade::grade_submission(*rubric, files, out, l, common.environment());
+    if (std::string missing = common.sandbox_missing(); !missing.empty())
+      return fault("grade", "refusing to run untrusted code: the sandbox cannot be set up here (" +
+                                missing + "); --no-sandbox only for your own program");
     if (format == "gradescope") {
       std::ofstream rj(out + "/results.json");
       rj << grade::gradescope_results(json(g.grade_json), l).dump(2) << "\n";
