@@ -130,6 +130,38 @@ TEST_F(ShapesTest, ShapeListIsBuiltOnceAndReplayed) {
   EXPECT_EQ(CountLists(), 3);
 }
 
+// Lit and turned as the Red Book's scene.c draws its torus.
+void LightLikeScene() {
+  const GLfloat position[] = {1.0f, 1.0f, 1.0f, 0.0f};
+  glLightfv(GL_LIGHT0, GL_POSITION, position);
+  glEnable(GL_LIGHTING);
+  glEnable(GL_LIGHT0);
+  glEnable(GL_DEPTH_TEST);
+  glRotatef(20.0f, 1.0f, 0.0f, 0.0f);
+}
+
+TEST_F(ShapesTest, FirstDrawIsExecutedWhileItsListIsCompiledAsTheOriginalDid) {
+  // The reference: the same torus executed straight away, inside a list of the program's that
+  // is compiled and executed (the shape then emits its geometry into it, no list of its own).
+  LightLikeScene();
+  const GLuint mine = glGenLists(1);
+  glNewList(mine, GL_COMPILE_AND_EXECUTE);
+  auxSolidTorus(0.275, 0.85);
+  glEndList();
+  const auto executed = Snapshot();
+  ASSERT_GT(LitCount(), 1000);
+  Clear();
+  LightLikeScene();
+  auxSolidTorus(0.275, 0.85);  // the first draw through the shape's own list
+  const auto first = Snapshot();
+  ASSERT_EQ(first.size(), executed.size());
+  int differing = 0;
+  for (size_t i = 0; i < first.size(); i += 4)
+    differing += first[i] != executed[i] || first[i + 1] != executed[i + 1] ||
+                 first[i + 2] != executed[i + 2];
+  EXPECT_EQ(differing, 0) << "pixels of the first frame differ from the executed list: a replay";
+}
+
 TEST_F(ShapesTest, ShapeIsRebuiltWhenTheProgramDeletedItsList) {
   auxSolidSphere(1.0);
   glDeleteLists(1, 100);

@@ -12,6 +12,31 @@ class TeapotTest : public GlTest {};
 // (bottom to lid knob): half of the data's extents, the body centred by the -1.5 shift.
 constexpr double kLeft = -1.5, kRight = 1.717, kBottom = -0.75, kTop = 0.825;
 
+// The original enables the two maps, draws, and disables them again: a program's own evaluator
+// state is not kept, the grid stays the teapot's (14 solid, 10 wire). Its list replays that.
+void ExpectEvaluatorsAsTheTeapotLeavesThem(void (*teapot)(GLdouble), int grid) {
+  for (int draw = 0; draw < 2; draw++) {  // built, then replayed
+    glEnable(GL_MAP2_VERTEX_3);
+    glEnable(GL_MAP2_TEXTURE_COORD_2);
+    glMapGrid2f(5, 0.0f, 1.0f, 6, 0.0f, 1.0f);
+    teapot(1.0);
+    EXPECT_FALSE(glIsEnabled(GL_MAP2_VERTEX_3)) << "draw " << draw;
+    EXPECT_FALSE(glIsEnabled(GL_MAP2_TEXTURE_COORD_2)) << "draw " << draw;
+    GLint segments[2] = {0, 0};
+    glGetIntegerv(GL_MAP2_GRID_SEGMENTS, segments);
+    EXPECT_EQ(segments[0], grid) << "draw " << draw;
+    EXPECT_EQ(segments[1], grid) << "draw " << draw;
+  }
+}
+
+TEST_F(TeapotTest, SolidTeapotLeavesTheMapsDisabledAndTheGridAt14) {
+  ExpectEvaluatorsAsTheTeapotLeavesThem(auxSolidTeapot, 14);
+}
+
+TEST_F(TeapotTest, WireTeapotLeavesTheMapsDisabledAndTheGridAt10) {
+  ExpectEvaluatorsAsTheTeapotLeavesThem(auxWireTeapot, 10);
+}
+
 TEST_F(TeapotTest, SolidTeapotHasTheNewellExtent) {
   auxSolidTeapot(1.0);
   const PixelBox b = LitBounds();

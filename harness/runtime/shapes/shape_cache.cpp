@@ -51,11 +51,13 @@ void DrawCached(Model model, const Params& params, const std::function<void()>& 
     draw();
     return;
   }
-  glNewList(list, GL_COMPILE);
+  // As the original: the first draw is executed while its list is compiled. On Mesa that frame
+  // differs from a replay of the list (lit faces by up to 26/255), and a real GLAUX program's
+  // first frame is the executed one.
+  glNewList(list, GL_COMPILE_AND_EXECUTE);
   draw();
   glEndList();
   cache.emplace(key, list);
-  glCallList(list);
 }
 
 GLUquadric* SharedQuadric() {

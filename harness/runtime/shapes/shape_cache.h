@@ -36,7 +36,7 @@ enum class Model {
 using Params = std::array<double, 3>;
 
 // Replays the list cached for (model, params), or compiles `draw` into a new list (a name from
-// glGenLists, so it never collides with the program's own lists) and replays it.
+// glGenLists, so it never collides with the program's own lists) with GL_COMPILE_AND_EXECUTE.
 void DrawCached(Model model, const Params& params, const std::function<void()>& draw);
 
 // True while the program is compiling its own display list: a nested glNewList would be an

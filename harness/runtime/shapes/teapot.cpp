@@ -19,8 +19,8 @@ void Teapot(GLint grid, GLdouble scale, GLenum type) {
   float p[4][4][3], q[4][4][3], r[4][4][3], s[4][4][3];
 
   // GL_AUTO_NORMAL and GL_NORMALIZE stay the program's business, as in aux (programs that
-  // light the teapot enable them themselves).
-  glPushAttrib(GL_ENABLE_BIT | GL_EVAL_BIT);
+  // light the teapot enable them themselves). The evaluator state is not saved either: the
+  // original disables both maps afterwards and leaves its grid and the last patch's maps.
   glEnable(GL_MAP2_VERTEX_3);
   glEnable(GL_MAP2_TEXTURE_COORD_2);
   glPushMatrix();
@@ -50,7 +50,8 @@ void Teapot(GLint grid, GLdouble scale, GLenum type) {
     }
   }
   glPopMatrix();
-  glPopAttrib();
+  glDisable(GL_MAP2_VERTEX_3);
+  glDisable(GL_MAP2_TEXTURE_COORD_2);
 }
 
 // The original builds each teapot list once, at the size of the first call.
@@ -66,10 +67,9 @@ void DrawTeapot(GLuint& list, GLint grid, GLdouble scale, GLenum type) {
     Teapot(grid, scale, type);
     return;
   }
-  glNewList(list, GL_COMPILE);
+  glNewList(list, GL_COMPILE_AND_EXECUTE);
   Teapot(grid, scale, type);
   glEndList();
-  glCallList(list);
 }
 
 }  // namespace
