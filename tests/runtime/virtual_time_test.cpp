@@ -90,5 +90,48 @@ TEST(VirtualTimeTest, ProgramStuckInDisplayWithEventsPendingTimesOut) {
   EXPECT_NE(r.run["verdict_detail"].get<std::string>().find("step 1"), std::string::npos);
 }
 
+// The usual start of an animation lab: the clock read in main, after the window opened.
+class ClockReadInMainTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ClockReadInMainTest, FirstCaptureIsStillOfTheFirstDisplay) {
+  const std::string prog =
+      std::string(
+          "#include <windows.h>\n#include <time.h>\n#include <GL/glaux.h>\n"
+          "static long start;\n"
+          "void CALLBACK display(void) { glClearColor(0, 1, 0, 1);"
+          " glClear(GL_COLOR_BUFFER_BIT); glFlush(); }\n"
+          "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB);"
+          " auxInitPosition(0, 0, 20, 20); auxInitWindow(\"t\");\n  start = (long)") +
+      GetParam() + ";\n  auxMainLoop(display); }\n";
+  for (const char* script : {"", R"({"steps": [{"capture": "initial"}]})",
+                             R"({"steps": [{"capture": "initial", "at_ms": 0}]})"}) {
+    Program p;
+    p.files["anim.c"] = prog;
+    if (*script) p.script = json::parse(script);
+    RunOut r = run(p);
+    ASSERT_EQ(r.run["verdict"], "ok") << r.run.dump(1);
+    EXPECT_EQ(r.frames.at("initial").at(5, 5), (std::array<int, 3>{0, 255, 0})) << script;
+    EXPECT_EQ(r.run["captures"][0]["frame"], 1) << script;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryClock, ClockReadInMainTest, ::testing::Values("GetTickCount()", "clock()", "time(NULL)"),
+    [](const auto& info) {
+      return std::string(info.param).substr(0, std::string(info.param).find('('));
+    });
+
+TEST(VirtualTimeTest, ClockReadAtTheTopOfTheFirstDisplayDoesNotCaptureItHalfDrawn) {
+  Program p;
+  p.files["anim.c"] =
+      "#include <windows.h>\n#include <GL/glaux.h>\nstatic DWORD t;\n"
+      "void CALLBACK display(void) { t = GetTickCount(); glClearColor(0, 1, 0, 1);"
+      " glClear(GL_COLOR_BUFFER_BIT); glFlush(); }\n"
+      "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0, 0, 20, 20);\n"
+      "  auxInitWindow(\"t\"); auxMainLoop(display); }\n";
+  RunOut r = run(p);
+  EXPECT_EQ(r.frames.at("initial").at(5, 5), (std::array<int, 3>{0, 255, 0}));
+}
+
 }  // namespace
 }  // namespace glgrade::testing

@@ -6,6 +6,10 @@
 // program back in the event loop; a program that keeps them waiting for kStuckMs of virtual time
 // is reported as stuck. The current step stays current until it has fully run, so a capture is
 // never taken before the idle calls or events that precede it.
+//
+// Nothing is played before the window shows the program's first frame: a clock read in main
+// (start = GetTickCount() before auxMainLoop) or at the top of the first display moves the
+// clock, but the first capture is still of what that display drew.
 #include <algorithm>
 
 #include "runtime.h"
@@ -30,6 +34,8 @@ std::optional<double> g_wait_target;
 std::vector<Armed> g_armed;
 bool g_done = false;
 bool g_pumping = false;
+bool g_started =
+    false;  // the event loop's start-up display is done, or the program waits for a key
 double g_blocked_since = -1;
 int g_held_buttons = 0;
 
@@ -48,6 +54,17 @@ void mark_script_done() {
 
 void note_returned_to_loop() {
   g_blocked_since = -1;
+}
+
+// The window shows something of the program's: the start-up display, or a frame it presented
+// itself (a program that draws from main, or a display() that never returns).
+bool started() {
+  return g_started || frames_presented() > 0;
+}
+
+[[noreturn]] void end_stuck(const std::string& message) {
+  send({{"type", "stuck"}, {"virtual_ms", now_ms()}, {"step", g_idx + 1}, {"message", message}});
+  finish_run(0);
 }
 
 void redraw_if(bool handled) {
@@ -151,16 +168,11 @@ void pump(bool in_callback) {
     // An event step: only the event loop can deliver it.
     if (in_callback) {
       if (g_blocked_since < 0) g_blocked_since = now_ms();
-      if (now_ms() - g_blocked_since > kStuckMs) {
-        send({{"type", "stuck"},
-              {"virtual_ms", now_ms()},
-              {"step", g_idx + 1},
-              {"message",
-               "the program stayed inside one of its callbacks for 60 s of virtual "
-               "time without returning to the event loop, so script step " +
-                   std::to_string(g_idx + 1) + " could not be delivered"}});
-        finish_run(0);
-      }
+      if (now_ms() - g_blocked_since > kStuckMs)
+        end_stuck(
+            "the program stayed inside one of its callbacks for 60 s of virtual time without "
+            "returning to the event loop, so script step " +
+            std::to_string(g_idx + 1) + " could not be delivered");
       break;
     }
     g_pumping = false;
@@ -201,6 +213,7 @@ void mark_done_on_quit() {
 }
 
 void take_due_captures(double to) {
+  if (!started()) return;  // what the window shows then is taken once it shows something
   for (Armed& a : g_armed) {
     if (a.taken || !(a.at_ms < to)) continue;
     a.taken = true;
@@ -228,10 +241,16 @@ void run_main_loop() {
   call_reshape();
   call_display();
   note_returned_to_loop();
+  g_started = true;
   pump(false);
 }
 
 void pump_in_callback() {
+  if (started()) pump(true);
+}
+
+void pump_waiting_for_input() {
+  g_started = true;
   pump(true);
 }
 

@@ -90,9 +90,10 @@ void mouse_location(int* x, int* y);
 // --- the script (player.cpp) ---
 void load_script(const script::Script& s);
 const script::Script& current_script();
-void run_main_loop();      // from auxMainLoop: start-up, then the steps; returns when done
-void pump_in_callback();   // from the clock, while a callback runs
-void mark_done_on_quit();  // auxQuit on the script's last step ends the script
+void run_main_loop();     // from auxMainLoop: start-up, then the steps; returns when done
+void pump_in_callback();  // from the clock, while a callback runs (once the window shows a frame)
+void pump_waiting_for_input();  // the program waits for a key (_getch): the script plays now
+void mark_done_on_quit();       // auxQuit on the script's last step ends the script
 void take_capture(const std::string& name, double at_ms);
 // Takes the armed at_ms captures the clock leaves behind as it moves to `to`.
 void take_due_captures(double to);

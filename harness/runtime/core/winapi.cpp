@@ -52,7 +52,7 @@ DWORD GetLastError(void) {
 
 // A program waiting for a key before it closes: the script gets its chance to run first.
 int _getch(void) {
-  if (rt::window_open()) rt::pump_in_callback();
+  if (rt::window_open()) rt::pump_waiting_for_input();
   return AUX_ESCAPE;
 }
 int _getche(void) {
