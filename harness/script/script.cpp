@@ -127,6 +127,15 @@ Step parse_step(const json& s, const std::string& where) {
     only_keys(s, where + " (wait_ms)", {"wait_ms"});
     return Wait{get_ms(s["wait_ms"], where + " (wait_ms)", "wait_ms")};
   }
+  if (s.contains("settle")) {
+    std::string w = where + " (settle)";
+    only_keys(s, w, {"settle"});
+    if (!s["settle"].is_object()) fail(w, "\"settle\" must be an object, {\"max_ms\": T}");
+    only_keys(s["settle"], w, {"max_ms"});
+    Settle st;
+    if (s["settle"].contains("max_ms")) st.max_ms = get_ms(s["settle"]["max_ms"], w, "max_ms");
+    return st;
+  }
   if (s.contains("resize")) {
     std::string w = where + " (resize)";
     only_keys(s, w, {"resize"});
@@ -137,7 +146,7 @@ Step parse_step(const json& s, const std::string& where) {
   }
   std::string first = s.empty() ? "(empty)" : s.begin().key();
   fail(where, "unknown step \"" + first +
-                  "\" (expected capture, key, mouse, drag, idle, wait_ms or resize)");
+                  "\" (expected capture, key, mouse, drag, idle, wait_ms, resize or settle)");
 }
 
 }  // namespace
@@ -258,6 +267,8 @@ json to_json(const Script& s) {
             steps.push_back({{"idle", v.calls}});
           } else if constexpr (std::is_same_v<T, Wait>) {
             steps.push_back({{"wait_ms", v.ms}});
+          } else if constexpr (std::is_same_v<T, Settle>) {
+            steps.push_back({{"settle", {{"max_ms", v.max_ms}}}});
           } else {
             steps.push_back({{"resize", {v.width, v.height}}});
           }

@@ -41,8 +41,13 @@ struct Wait {
 struct Resize {
   int width = 0, height = 0;
 };
+// Lets virtual time pass until the program is back in its event loop (a display() that loops
+// with Sleep has returned), for at most max_ms of virtual time.
+struct Settle {
+  double max_ms = 60000;
+};
 
-using Step = std::variant<Capture, Key, Mouse, Drag, Idle, Wait, Resize>;
+using Step = std::variant<Capture, Key, Mouse, Drag, Idle, Wait, Resize, Settle>;
 
 struct Script {
   std::optional<int> window_width, window_height;  // forces the window size

@@ -135,6 +135,8 @@ int play(const Run& run) {
             now += s.ms;
           } else if constexpr (std::is_same_v<T, script::Idle>) {
             now += s.calls * run.script.idle_tick_ms;
+          } else if constexpr (std::is_same_v<T, script::Settle>) {
+            // A scene has no event loop to come back to: nothing to wait for.
           } else if constexpr (std::is_same_v<T, script::Key>) {
             ignore_input("key");
           } else {

@@ -406,6 +406,10 @@ TEST(ReferenceLabsProbe, SleepLoopInDisplayAnimatesInVirtualTime) {
   EXPECT_NE(a, b);
   EXPECT_NE(b, c);
   EXPECT_NE(a, c);
+  // `settle` waits for the loop's end whatever its length: 501 frames of Sleep(70).
+  EXPECT_NE(capture_sha(r, "last"), c);
+  for (const auto& cap : r.report["captures"])
+    if (cap.value("name", "") == "last") EXPECT_EQ(cap.value("virtual_ms", 0.0), 501 * 70.0);
 }
 
 TEST(ReferenceLabsProbe, ClickSwapsTheTransparentCubeAndTheSphereAndBack) {

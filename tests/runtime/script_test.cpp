@@ -89,5 +89,17 @@ TEST(ScriptTest, DefaultScriptIsOneInitialCapture) {
   EXPECT_EQ(std::get<Capture>(s.steps[0]).name, "initial");
 }
 
+TEST(ScriptTest, SettleWaitsAtMostItsBoundWhichDefaultsToAMinute) {
+  Script s = parse_text(R"({"steps": [{"settle": {"max_ms": 5000}}, {"settle": {}}]})");
+  ASSERT_EQ(s.steps.size(), 2u);
+  EXPECT_EQ(std::get<Settle>(s.steps[0]).max_ms, 5000);
+  EXPECT_EQ(std::get<Settle>(s.steps[1]).max_ms, 60000);
+  EXPECT_EQ(to_json(parse(to_json(s))), to_json(s));
+  EXPECT_NE(error_of(R"({"steps": [{"settle": 5}]})").find("step 1 (settle)"), std::string::npos);
+  EXPECT_NE(error_of(R"({"steps": [{"settle": {"max": 5}}]})").find("\"max\""), std::string::npos);
+  EXPECT_NE(error_of(R"({"steps": [{"settle": {"max_ms": -1}}]})").find("max_ms"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace glgrade::script

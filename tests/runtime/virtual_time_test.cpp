@@ -133,5 +133,51 @@ TEST(VirtualTimeTest, ClockReadAtTheTopOfTheFirstDisplayDoesNotCaptureItHalfDraw
   EXPECT_EQ(r.frames.at("initial").at(5, 5), (std::array<int, 3>{0, 255, 0}));
 }
 
+// Lab 7, variant 2, with an end: 30 frames, red = 8 * i, then display() returns.
+const char* kFiniteSleepLoop =
+    "#include \"glos.h\"\n#include <GL/glaux.h>\n"
+    "void CALLBACK display(void) { int i;\n"
+    "  for (i = 0; i < 30; i++) { glClearColor(i * 8 / 255.0f, 0, 0, 1);"
+    " glClear(GL_COLOR_BUFFER_BIT); glFlush(); Sleep(70); }\n}\n"
+    "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0,0,40,40);\n"
+    "  auxInitWindow(\"anim\"); auxMainLoop(display); }\n";
+
+TEST(VirtualTimeTest, SettleLetsALoopInsideDisplayRunToItsEndBeforeTheNextStep) {
+  Program p;
+  p.files["cub.c"] = kFiniteSleepLoop;
+  p.script = json::parse(R"({"steps": [{"capture": "early"}, {"settle": {"max_ms": 60000}},
+      {"capture": "last"}, {"key": "ESCAPE"}]})");
+  RunOut r = run(p);
+  ASSERT_EQ(r.run["outcome"], "finished") << r.run.dump(1);
+  EXPECT_EQ(r.frames.at("early").at(1, 1)[0], 0);
+  EXPECT_EQ(r.frames.at("last").at(1, 1)[0], 29 * 8);
+  EXPECT_EQ(r.run["captures"][1]["virtual_ms"], 30 * 70.0);
+}
+
+TEST(VirtualTimeTest, SettleInTheEventLoopAlreadyIsDoneAtOnce) {
+  Program p;
+  p.files["idle.c"] = std::string("#include <GL/glaux.h>\n#include <stdio.h>\n") + kIdleCounter;
+  p.script = json::parse(R"({"steps": [{"settle": {"max_ms": 5000}}, {"capture": "c"}]})");
+  RunOut r = run(p);
+  ASSERT_EQ(r.run["outcome"], "finished") << r.run.dump(1);
+  EXPECT_EQ(r.run["captures"][0]["virtual_ms"], 0.0);
+  EXPECT_EQ(r.run["stdout"], "");  // no idle call: no time had to pass
+}
+
+TEST(VirtualTimeTest, SettleOnALoopThatNeverReturnsTimesOutNamingTheStep) {
+  Program p;
+  p.files["cub.c"] = std::string("#include \"glos.h\"\n#include <GL/glaux.h>\n") + kSleepLoop;
+  p.script = json::parse(R"({"steps": [{"capture": "a"}, {"settle": {"max_ms": 1000}},
+      {"capture": "b"}]})");
+  RunOut r = run(p);
+  EXPECT_EQ(r.run["outcome"], "timed_out");
+  EXPECT_EQ(r.run["verdict"], "time_limit");
+  const std::string why = r.run["verdict_detail"];
+  EXPECT_NE(why.find("step 2 (settle)"), std::string::npos) << why;
+  EXPECT_EQ(r.run["captures"].size(), 1u);
+  EXPECT_GE(r.run["virtual_ms"].get<double>(), 1000);
+  EXPECT_LE(r.run["virtual_ms"].get<double>(), 1000 + 2 * 70);
+}
+
 }  // namespace
 }  // namespace glgrade::testing

@@ -4,8 +4,9 @@
 // is stuck inside one of its callbacks (a display() that loops with Sleep, lab 7 variant 2):
 // the clock pumps the script whenever it moves. Event steps (keys, mouse, idle, resize) need the
 // program back in the event loop; a program that keeps them waiting for kStuckMs of virtual time
-// is reported as stuck. The current step stays current until it has fully run, so a capture is
-// never taken before the idle calls or events that precede it.
+// is reported as stuck; `settle` waits for that return on purpose, within its own bound. The
+// current step stays current until it has fully run, so a capture is never taken before the idle
+// calls or events that precede it.
 //
 // Nothing is played before the window shows the program's first frame: a clock read in main
 // (start = GetTickCount() before auxMainLoop) or at the top of the first display moves the
@@ -37,6 +38,7 @@ bool g_pumping = false;
 bool g_started =
     false;  // the event loop's start-up display is done, or the program waits for a key
 double g_blocked_since = -1;
+std::optional<double> g_settle_since;
 int g_held_buttons = 0;
 
 Armed* armed_for(size_t step) {
@@ -164,6 +166,20 @@ void pump(bool in_callback) {
       run_time_until(*g_wait_target);
       g_pumping = true;
       continue;
+    }
+    if (const auto* w = std::get_if<Settle>(&st)) {
+      if (!in_callback) {  // back in the event loop: settled
+        g_settle_since.reset();
+        ++g_idx;
+        continue;
+      }
+      if (!g_settle_since) g_settle_since = now_ms();
+      if (now_ms() - *g_settle_since > w->max_ms)
+        end_stuck("the program stayed inside one of its callbacks for more than " +
+                  std::to_string(static_cast<long>(w->max_ms)) +
+                  " ms of virtual time: script step " + std::to_string(g_idx + 1) +
+                  " (settle) waited for it to return to the event loop");
+      break;
     }
     // An event step: only the event loop can deliver it.
     if (in_callback) {
