@@ -13,7 +13,21 @@ file(REAL_PATH ${GLGRADE_GCC} GLGRADE_CC)
 file(REAL_PATH ${GLGRADE_GXX} GLGRADE_CXX)
 configure_file(build_flags.h.in ${CMAKE_CURRENT_BINARY_DIR}/build_flags.h @ONLY)
 
-add_library(glgrade_build STATIC compile.cpp includes.cpp)
+# The C library names the prefix declares, which a submission's own definitions get renamed
+# from (renames.h): asked of the compilers themselves, for C and for C++.
+find_program(GLGRADE_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+file(GLOB_RECURSE student_headers ${GLGRADE_INCLUDE_DIR}/*.h)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/prefix_names.inc
+  COMMAND ${GLGRADE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/gen_prefix_names.py --cc ${GLGRADE_CC}
+          --cxx ${GLGRADE_CXX} --include ${GLGRADE_INCLUDE_DIR}
+          --out ${CMAKE_CURRENT_BINARY_DIR}/prefix_names.inc
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_prefix_names.py ${student_headers}
+  COMMENT "Listing the C library names of the prefix header"
+  VERBATIM)
+
+add_library(glgrade_build STATIC compile.cpp includes.cpp renames.cpp
+            ${CMAKE_CURRENT_BINARY_DIR}/prefix_names.inc)
 target_include_directories(glgrade_build PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/harness
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(glgrade_build PUBLIC glgrade_sandbox)
@@ -22,7 +36,6 @@ target_link_libraries(glgrade_build PUBLIC glgrade_sandbox)
 set(rt_dir ${CMAKE_BINARY_DIR}/runtime)
 set(pch_dir ${rt_dir}/pch)
 set(prefix ${GLGRADE_INCLUDE_DIR}/glgrade_prefix.h)
-file(GLOB_RECURSE student_headers ${GLGRADE_INCLUDE_DIR}/*.h)
 add_custom_command(
   OUTPUT ${pch_dir}/glgrade_prefix.h.gch/c ${pch_dir}/glgrade_prefix.h.gch/c++
          ${pch_dir}/glgrade_prefix.h

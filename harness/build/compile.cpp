@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "build_flags.h"
+#include "renames.h"
 
 namespace glgrade::build {
 namespace {
@@ -84,6 +85,8 @@ std::vector<std::string> command(const Request& r, const Toolchain& t) {
   for (const std::string& f : split(GLGRADE_STUDENT_FLAGS)) cmd.push_back(f);
   cmd.insert(cmd.end(),
              {"-I" + t.pch_dir, "-I" + t.include_dir, "-I.", "-include", "glgrade_prefix.h"});
+  // After the (precompiled) prefix: it renames the submission's own definitions only.
+  if (!r.renames.empty()) cmd.insert(cmd.end(), {"-include", r.renames});
   for (const std::string& s : r.sources) {
     if (!is_source(s)) continue;
     cmd.push_back(is_cxx(s) ? "-xc++" : "-xc");
@@ -108,7 +111,7 @@ Outcome compile(const Request& r, const Toolchain& t, const sandbox::Spec& base,
   o.step = sandbox::run(spec, policy);
   const std::string& out = o.step.outputs.size() > 0 ? o.step.outputs[0].data : std::string();
   const std::string& err = o.step.outputs.size() > 1 ? o.step.outputs[1].data : std::string();
-  o.diagnostics = out + err;
+  o.diagnostics = tidy_diagnostics(out + err, {t.pch_dir, t.include_dir, t.runtime_dir});
   o.diagnostics_truncated = (o.step.outputs.size() > 1 && o.step.outputs[1].truncated) ||
                             (!o.step.outputs.empty() && o.step.outputs[0].truncated);
   o.ok = o.step.verdict == sandbox::Verdict::ok;

@@ -33,10 +33,12 @@ struct Request {
   std::string src_dir;               // the submission (cwd of the compiler), as the step sees it
   std::vector<std::string> sources;  // file names inside src_dir
   std::string output;                // the shared object to write, as the step sees it
+  std::string renames;               // renames_header (renames.h), as the step sees it; "" if none
 };
 
 enum class Compiler { automatic, gcc, tcc };
-Compiler compiler_from_string(const std::string& s);  // "auto" | "gcc" | "tcc"; throws invalid_argument
+Compiler compiler_from_string(
+    const std::string& s);  // "auto" | "gcc" | "tcc"; throws invalid_argument
 const char* to_string(Compiler c);
 
 // Why tcc must not build the submission with this code file (source or header) ("" if it may):

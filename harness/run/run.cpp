@@ -17,6 +17,7 @@
 
 #include "build/compile.h"
 #include "build/includes.h"
+#include "build/renames.h"
 #include "pool.h"
 #include "report.h"
 #include "results.h"
@@ -103,6 +104,7 @@ void give_program(sandbox::Process* runner, bool pooled, bool tcc, const Staged&
             {"wrap_list", v.runtime + "/wrap.rsp"},
             {"script", v.box + "/script.json"},
             {"program", st.main_name},
+            {"renames", st.renames},
             {"so", so}};
   if (pooled) runner->restart_wall_clock();
   send_line(runner->stdin_fd(), "program " + p.dump() + "\n");
@@ -123,7 +125,7 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   if (!res.compile || res.compile->value("type", "") != "compiled") {
     if (res.compile)
-      *why = res.compile->value("diagnostics", "");
+      *why = build::tidy_diagnostics(res.compile->value("diagnostics", ""), {v.include, v.runtime});
     else
       *why = std::string("the in-memory compile did not finish: ") + sandbox::to_string(r.verdict) +
              (r.detail.empty() ? "" : " (" + r.detail + ")");
@@ -143,6 +145,10 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   sandbox::Process* proc = runner_for(warm, &started, st, v, o);
   const auto tc = std::chrono::steady_clock::now();
   build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
+  if (!st.renames.empty()) {
+    std::ofstream(st.work + "/" + build::kRenamesHeader) << build::renames_header(st.renames);
+    req.renames = v.box + "/" + build::kRenamesHeader;
+  }
   build::Toolchain tc_view{v.include, v.runtime + "/pch", v.runtime};
   sandbox::Spec cspec = base_spec(v, st.work, o.install, Writes::build_folder, o.policy);
   cspec.limits = o.limits.compile;
@@ -210,6 +216,7 @@ json run(const Options& o) {
   j["kind"] = st.vrml ? "vrml" : "glaux";
   j["script"] = script::to_json(o.script);
   j["include_fixes"] = st.include_fixes;
+  j["renames"] = st.renames;
   {
     std::ofstream s(st.work + "/script.json");
     s << script::to_json(o.script).dump();

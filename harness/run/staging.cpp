@@ -4,14 +4,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "build/compile.h"
 #include "build/includes.h"
+#include "build/renames.h"
 #include "run.h"
 #include "sandbox/upload.h"
 
@@ -71,6 +74,7 @@ Staged::Staged(Staged&& o) noexcept
       main_name(std::move(o.main_name)),
       vrml(o.vrml),
       tcc_unsuitable(std::move(o.tcc_unsuitable)),
+      renames(std::move(o.renames)),
       include_fixes(std::move(o.include_fixes)) {
   o.work.clear();
 }
@@ -112,9 +116,11 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
   }
   // Sources and headers are written as the compiler will see them, include spellings fixed.
   build::IncludeResolver resolver = build::make_resolver(st.names, {include_dir});
+  std::set<std::string> defined;
   for (auto& u : uploads) {
     if (!is_text_code(u.name)) continue;
     if (st.tcc_unsuitable.empty()) st.tcc_unsuitable = build::tcc_unsuitable(u.name, u.data);
+    defined.merge(build::file_scope_definitions(u.data));
     std::vector<build::IncludeFix> fixes;
     std::string text = build::fix_includes(u.data, resolver, &fixes);
     for (const auto& f : fixes)
@@ -122,6 +128,10 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
           {{"file", u.name}, {"line", f.line}, {"written", f.written}, {"used", f.resolved}});
     if (!fixes.empty()) u.data = std::move(text);
   }
+  st.renames = build::prefix_collisions(
+      defined,
+      std::any_of(st.sources.begin(), st.sources.end(), [](auto& s) { return !build::is_cxx(s); }),
+      std::any_of(st.sources.begin(), st.sources.end(), build::is_cxx));
   const std::string src = st.work + "/src";
   int dirfd = ::open(src.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   std::string why = dirfd < 0 ? "cannot open " + src : sandbox::write_uploads(dirfd, uploads);

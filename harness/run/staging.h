@@ -15,6 +15,7 @@ struct Staged {
   std::string main_name;             // the first source, or the scene for VRML
   bool vrml = false;
   std::string tcc_unsuitable;        // build::tcc_unsuitable of the first code file it names
+  std::vector<std::string> renames;  // build::prefix_collisions of the code files' definitions
   nlohmann::json include_fixes = nlohmann::json::array();
 
   Staged() = default;

@@ -92,6 +92,86 @@ TEST(SubmissionTest, CFileIsPermissiveAboutImplicitDeclarationsAsMsvcWas) {
   expect_green(p);
 }
 
+// Globals and functions a Visual C program could name freely, since only windows.h and the GL
+// headers are included, though glibc declares them; and a second file that calls one of them.
+const char* kVisualCFreeNames =
+    "#include <windows.h>\n#include <GL/gl.h>\n#include <GL/glu.h>\n#include <GL/glaux.h>\n"
+    "static int time = 0;\nint clock = 1;\nGLfloat y0 = 0.25f, y1 = 0.75f, j0, j1;\n"
+    "int index[3] = {1, 2, 3};\nint signal, select, remove;\nstatic double exp = 2.0;\n"
+    "float random(int n) { return (float)(n % 7); }\n"
+    "float half_random(int n);\n"
+    "void CALLBACK display(void) {\n"
+    "  glClearColor(time, (clock + time) * half_random(index[1]), y0 + y1 - 1.0f + j0 + j1"
+    " + signal + select + remove + (float)(exp - 2.0), 1);\n"
+    "  glClear(GL_COLOR_BUFFER_BIT); glFlush(); }\n"
+    "int main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0, 0, 20, 20);\n"
+    "  auxInitWindow(\"names\"); auxMainLoop(display); return 0; }\n";
+const char* kCallsRandom =
+    "float random(int n);\nfloat half_random(int n) { return random(n) / 2; }\n";
+
+struct Build {
+  const char* name;
+  const char* ext;
+  build::Compiler compiler;
+};
+
+void PrintTo(const Build& b, std::ostream* os) {
+  *os << b.name;
+}
+
+class FreeNamesTest : public ::testing::TestWithParam<Build> {};
+
+TEST_P(FreeNamesTest, LibraryNamesVisualCLeftFreeAreTheProgramsOwn) {
+  Program p;
+  p.files[std::string("names.") + GetParam().ext] = kVisualCFreeNames;
+  p.files[std::string("util.") + GetParam().ext] = kCallsRandom;
+  p.compiler = GetParam().compiler;
+  RunOut r = run(p);
+  ASSERT_EQ(r.run["verdict"], "ok") << r.run["compile"].dump(1);
+  EXPECT_EQ(r.run["compile"]["compiler"],
+            GetParam().compiler == build::Compiler::tcc ? "tcc" : "gcc");
+  EXPECT_EQ(r.frames.at("initial").at(5, 5), kGreen);  // random(2) / 2 == 1 with clock == 1
+  // Renamed: the ones the prefix declares too; signal (no <signal.h>) and display are untouched.
+  const std::string renamed = r.run["renames"].dump();
+  for (const char* n : {"\"time\"", "\"random\"", "\"y1\"", "\"exp\""})
+    EXPECT_NE(renamed.find(n), std::string::npos) << n << " in " << renamed;
+  for (const char* n : {"\"signal\"", "\"display\"", "\"half_random\""})
+    EXPECT_EQ(renamed.find(n), std::string::npos) << n << " in " << renamed;
+}
+
+TEST_P(FreeNamesTest, CompileErrorsNameTheGradersHeadersByAShortName) {
+  // strlen redeclared with another type: the note points into the prefix's C library.
+  Program p;
+  p.files[std::string("bad.") + GetParam().ext] =
+      body("#include <GL/glaux.h>\nchar strlen(const char*);");
+  p.compiler = GetParam().compiler;
+  RunOut r = run(p);
+  ASSERT_EQ(r.run["verdict"], "compile_error");
+  const std::string d = r.run["compile"]["diagnostics"];
+  EXPECT_NE(d.find("bad."), std::string::npos) << d;
+  for (const char* grader : {"harness/include", "/runtime", "/glgrade/"})
+    EXPECT_EQ(d.find(grader), std::string::npos) << grader << " in:\n" << d;
+}
+
+INSTANTIATE_TEST_SUITE_P(CAndCxx, FreeNamesTest,
+                         ::testing::Values(Build{"CInMemoryByTcc", "c", build::Compiler::tcc},
+                                           Build{"CByGcc", "c", build::Compiler::gcc},
+                                           Build{"CxxByGcc", "cpp", build::Compiler::gcc}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SubmissionTest, UndeclaredCallsWorkAsCAllowedWithBothCompilers) {
+  for (build::Compiler c : {build::Compiler::tcc, build::Compiler::gcc}) {
+    Program p;
+    // strlen without <string.h>, and a function called before its definition (implicit int).
+    p.files["prog.c"] = body(
+        "#include <windows.h>\n#include <GL/glaux.h>\n"
+        "static int f(void) { return (int)strlen(\"ab\") + later(1); }\n"
+        "int later(int x) { return x; }");
+    p.compiler = c;
+    expect_green(p);
+  }
+}
+
 TEST(SubmissionTest, UnicodeIdentifierCompiles) {
   Program p;
   p.files["prog.c"] = body("#include <GL/glaux.h>\nstatic int sferă = 1;");

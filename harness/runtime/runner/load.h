@@ -32,7 +32,8 @@ Loaded load_shared_object(const std::string& path);
 struct TccRequest {
   std::vector<std::string> sources;  // relative to the working directory
   std::vector<std::string> include_dirs;
-  std::string wrap_list;  // the ld response file of --wrap=NAME lines (runtime/wrap.rsp)
+  std::string wrap_list;             // the ld response file of --wrap=NAME lines (runtime/wrap.rsp)
+  std::vector<std::string> renames;  // the submission's own names to rename (build/renames.h)
 };
 
 // A pooled runner compiles the prefix header once while it waits: the first compile in a

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "build/renames.h"
 #include "load.h"
 
 namespace glgrade::runner {
@@ -94,6 +95,7 @@ Loaded compile_with_tcc(const TccRequest& r) {
   for (const std::string& d : r.include_dirs) tcc_add_include_path(s, d.c_str());
   tcc_add_include_path(s, ".");
   tcc_define_symbol(s, "main", "glgrade_user_main");
+  const std::string renames = glgrade::build::renames_header(r.renames);
   for (const std::string& src : r.sources) {
     std::string text = read_file(src, &ok);
     if (!ok) {
@@ -102,7 +104,7 @@ Loaded compile_with_tcc(const TccRequest& r) {
     }
     // The prefix is included first, as gcc's -include does; #line keeps the student's names
     // and numbers in diagnostics.
-    std::string unit = "#include <glgrade_prefix.h>\n#line 1 \"" + src + "\"\n" +
+    std::string unit = "#include <glgrade_prefix.h>\n" + renames + "#line 1 \"" + src + "\"\n" +
                        without_pragma_comment_lib(std::move(text));
     if (tcc_compile_string(s, unit.c_str()) < 0) {
       l.error = diag.text;

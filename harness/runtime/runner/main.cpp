@@ -55,7 +55,7 @@ void on_exit_hook(int status, void*) {
 std::string read_control_line() {
   std::string line;
   char c;
-  while (line.size() < 4096) {
+  while (line.size() < (64 << 10)) {  // sources, include folders and renames
     ssize_t n = ::read(0, &c, 1);
     if (n <= 0 || c == '\n') break;
     line += c;
@@ -97,7 +97,7 @@ constexpr unsigned kTccSeconds = 5;
 struct Args {
   std::string script, program = "program", wrap_list, so;
   bool tcc = false;
-  std::vector<std::string> sources, include_dirs;
+  std::vector<std::string> sources, include_dirs, renames;
 };
 
 // False when the host wrote something else or closed the pipe: a compile error, the pool closing.
@@ -113,6 +113,7 @@ bool read_program_line(Args* a) {
   a->so = j.value("so", "");
   a->sources = j.value("sources", std::vector<std::string>{});
   a->include_dirs = j.value("include", std::vector<std::string>{});
+  a->renames = j.value("renames", std::vector<std::string>{});
   return true;
 }
 
@@ -133,7 +134,7 @@ bool load_script(const Args& a) {
 glgrade::runner::Loaded compile_here(const Args& a) {
   alarm(kTccSeconds);  // SIGALRM ends the runner: the host sees no "compiled" and runs gcc
   glgrade::runner::Loaded l =
-      glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list});
+      glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list, a.renames});
   alarm(0);
   const double ms = phase("compile");
   if (l.ok)
