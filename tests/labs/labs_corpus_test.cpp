@@ -8,16 +8,21 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "contact_sheet.h"
 
 extern char** environ;
 
@@ -97,11 +102,13 @@ std::string safe_name(const std::string& rel) {
   return s;
 }
 
-// compiler: "" for glgrade's own choice (tcc for C), or a --compiler value.
-RunResult run_glgrade(const Program& p, const std::string& compiler = "") {
+// compiler: "" for glgrade's own choice (tcc for C), or a --compiler value; `tag` keeps the
+// output folder apart from another test's run of the same program.
+RunResult run_glgrade(const Program& p, const std::string& compiler = "",
+                      const std::string& tag = "") {
   RunResult r;
   r.out = fs::path(testing::TempDir()) / "glgrade_labs" /
-          (safe_name(p.rel) + (compiler.empty() ? "" : "_" + compiler));
+          (safe_name(p.rel) + (compiler.empty() ? "" : "_" + compiler) + tag);
   fs::remove_all(r.out);
   fs::create_directories(r.out);
   std::vector<std::string> args = {GLGRADE_BIN, "run", p.source.string()};
@@ -445,6 +452,67 @@ TEST(ReferenceLabsTrace, QuadricsProgramCallsEachGluShapeItDraws) {
   EXPECT_GE(calls.value("gluPartialDisk", 0), 2) << calls;
   EXPECT_GE(calls.value("gluSphere", 0), 1) << calls;
   EXPECT_EQ(calls.value("glBegin", 0), 0) << "the quadrics program has no glBegin of its own";
+}
+
+}  // namespace
+
+namespace {
+
+// Every capture of every reference program on one labelled sheet, kept in the build folder as
+// tests/labs/reference_captures.png: looking at it is how a capture that does not show what its
+// name says gets noticed (lab09/app4_cone_colormat.c's "cone_red" was a cyan cone). Missing
+// captures are crossed out on the sheet and fail here.
+TEST(ReferenceLabsContactSheet, ShowsEveryCaptureOfEveryProgramLabelled) {
+  const std::vector<Program> programs = discover();
+  ASSERT_FALSE(programs.empty());
+  std::vector<std::vector<glgrade::testing::Tile>> per_program(programs.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < programs.size();) {
+      const RunResult r = run_glgrade(programs[i], "", "_sheet");
+      for (const std::string& name : script_captures(read_json(programs[i].script)))
+        per_program[i].push_back(
+            {programs[i].rel, name, cv::imread(capture_file(r, name).string(), cv::IMREAD_COLOR)});
+    }
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+  std::vector<glgrade::testing::Tile> tiles;
+  for (auto& t : per_program) tiles.insert(tiles.end(), t.begin(), t.end());
+  for (const auto& t : tiles) EXPECT_FALSE(t.image.empty()) << t.title << ": " << t.caption;
+  const cv::Mat sheet = glgrade::testing::contact_sheet(tiles);
+  ASSERT_TRUE(cv::imwrite(CONTACT_SHEET_PNG, sheet)) << CONTACT_SHEET_PNG;
+  EXPECT_EQ(cv::imread(CONTACT_SHEET_PNG).size(), sheet.size());
+  std::cout << "contact sheet: " << CONTACT_SHEET_PNG << " (" << tiles.size() << " captures of "
+            << programs.size() << " programs)\n";
+}
+
+TEST(ContactSheet, EachLabStartsARowAndEveryTileIsInItsCellWithItsLabel) {
+  auto solid = [](int r, int g, int b) { return cv::Mat(40, 80, CV_8UC3, cv::Scalar(b, g, r)); };
+  const std::vector<glgrade::testing::Tile> tiles = {{"lab02/a.c", "one", solid(255, 0, 0)},
+                                                     {"lab02/a.c", "two", solid(0, 255, 0)},
+                                                     {"lab03/b.c", "three", solid(0, 0, 255)},
+                                                     {"lab03/b.c", "gone", cv::Mat()}};
+  glgrade::testing::SheetLayout l;
+  l.cell = 100;
+  l.columns = 3;
+  const cv::Mat s = glgrade::testing::contact_sheet(tiles, l);
+  ASSERT_EQ(s.cols, 300);
+  ASSERT_EQ(s.rows, 2 * (100 + l.label_px));  // lab03 starts the second row
+  auto at = [&](int x, int y) {
+    const auto v = s.at<cv::Vec3b>(y, x);
+    return Rgb{v[2], v[1], v[0]};
+  };
+  EXPECT_TRUE(near(at(50, 50), 255, 0, 0, 0)) << at(50, 50);  // scaled, centred
+  EXPECT_TRUE(near(at(150, 50), 0, 255, 0, 0)) << at(150, 50);
+  EXPECT_TRUE(near(at(50, 130 + 50), 0, 0, 255, 0)) << at(50, 130 + 50);
+  EXPECT_TRUE(near(at(250, 50), 96, 96, 96, 0)) << "the third cell of lab02's row is empty";
+  EXPECT_TRUE(near(at(150, 180), 255, 0, 0, 40)) << "the missing capture is crossed out in red";
+  int label = 0;  // white text under the first cell
+  for (int y = 100; y < 130; ++y)
+    for (int x = 0; x < 100; ++x) label += at(x, y).r > 200 && at(x, y).g > 200;
+  EXPECT_GT(label, 20);
 }
 
 }  // namespace
