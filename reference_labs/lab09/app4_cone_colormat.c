@@ -13,11 +13,16 @@
 GLfloat culoareCon[4] = { 0.5, 0.5, 0.5, 1.0 };
 GLfloat culoareSfera[4] = { 0.2, 0.2, 0.8, 1.0 };
 
+/*
+ * 0.1 nu se poate scrie exact in float: 0.5 + 0.1 + 0.1 + 0.1 + 0.1 + 0.1 da 1.0000001,
+ * nu 1.0, iar cu testul "> 1.0" componenta ar reveni la 0 tocmai cand ajunge la maxim.
+ * Pragul are de aceea jumatate de pas toleranta.
+ */
 static void creste(GLfloat *c, int i)
 {
-    c[i] += 0.1;
-    if (c[i] > 1.0)
-        c[i] = 0.0;
+    c[i] += 0.1f;
+    if (c[i] > 1.05f)
+        c[i] = 0.0f;
 }
 
 void CALLBACK ConRosu(void) { creste(culoareCon, 0); }

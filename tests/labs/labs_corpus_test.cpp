@@ -419,6 +419,31 @@ TEST(ReferenceLabsProbe, SleepLoopInDisplayAnimatesInVirtualTime) {
     if (cap.value("name", "") == "last") EXPECT_EQ(cap.value("virtual_ms", 0.0), 501 * 70.0);
 }
 
+TEST(ReferenceLabsProbe, ColourKeysMakeTheConeRedAndWrapTheSpheresBlue) {
+  const RunResult r = run_glgrade(program("lab09/app4_cone_colormat.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 500x500, x and y in [-2.5, 2.5]: the cone's axis at x = -0.75 (pixel 175), the sphere's
+  // centre at (0.75, 0) (pixel (325, 250)); probes on the lit sides, off the highlights.
+  const Rgb grey = pixel(r, "initial", 175, 250), red = pixel(r, "cone_red", 175, 250);
+  EXPECT_LT(std::abs(grey.r - grey.g), 10) << grey;
+  EXPECT_GT(red.r, red.g + 40) << "0.5 + 5 x 0.1 is red at full, not wrapped to 0: " << red;
+  EXPECT_GT(red.r, red.b + 40) << red;
+  const Rgb blue = pixel(r, "cone_red", 310, 230);
+  const Rgb wrapped = pixel(r, "sphere_blue_wrapped", 310, 230);
+  EXPECT_GT(blue.b, blue.r + 60) << blue;
+  EXPECT_LT(wrapped.b, wrapped.r + 10) << "three presses past 0.8 wrap blue to 0: " << wrapped;
+}
+
+TEST(ReferenceLabsProbe, ColormatRedKeyAddsRedToTheGreySphere) {
+  const RunResult r = run_glgrade(program("lab09/colormat.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 500x500, [-1.5, 1.5]: world (0.06, 0.12) is on the sphere's lit side, off the highlight.
+  const Rgb grey = pixel(r, "initial", 260, 230), red = pixel(r, "more_red", 260, 230);
+  EXPECT_LT(std::abs(grey.r - grey.b), 10) << grey;
+  EXPECT_GT(red.r, red.g + 40) << red;
+  EXPECT_GT(red.r, red.b + 40) << red;
+}
+
 TEST(ReferenceLabsProbe, ClickSwapsTheTransparentCubeAndTheSphereAndBack) {
   const RunResult r = run_glgrade(program("lab11/app2_transparenta.c"));
   ASSERT_TRUE(r.report.is_object()) << describe(r);
