@@ -104,7 +104,11 @@ Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   std::string why_no_cgroup;
   p.cgroup = Cgroup::create(spec.limits, &why_no_cgroup);
   p.memory_accounting = p.cgroup ? p.cgroup->kind() : "rlimit";
-  p.rlimits = plan_rlimits(spec.limits, /*address_space=*/!p.cgroup, /*nproc=*/true);
+  // With a cgroup, its pids.max bounds this launch's tasks alone. RLIMIT_NPROC counts every task
+  // of the slot's UID, so it would make concurrent launches in a slot (a run's runner beside its
+  // compile, two runs of one grader) take each other's budget: a box that cannot fork its init
+  // then fails as the program's fault, depending on the load. It stays for the rlimit fallback.
+  p.rlimits = plan_rlimits(spec.limits, /*address_space=*/!p.cgroup, /*nproc=*/!p.cgroup);
   return p;
 }
 

@@ -2,9 +2,13 @@
 // student's code can do from inside the GLAUX runner, and what the host still decides.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "../runtime/harness.h"
 
@@ -134,6 +138,56 @@ TEST(HostileRun, DiskFillFromTheRunnerStaysInTheBoxesOwnTmpfs) {
   ASSERT_EQ(std::sscanf(out.c_str() + out.find("tmp "), "tmp %ld", &mb), 1) << out;
   EXPECT_GT(mb, 16);   // the tmpfs is usable
   EXPECT_LE(mb, 256);  // and bounded by the box size
+}
+
+// Tasks (threads included) of the slot's UID alive now.
+int tasks_of_uid(unsigned uid) {
+  int n = 0;
+  for (const auto& p : fs::directory_iterator("/proc")) {
+    std::ifstream st(p.path() / "status");
+    std::string line, uid_line;
+    int threads = 0;
+    while (std::getline(st, line)) {
+      if (line.rfind("Uid:", 0) == 0) uid_line = line;
+      if (line.rfind("Threads:", 0) == 0) threads = std::atoi(line.c_str() + 8);
+    }
+    unsigned real = 0;
+    if (!uid_line.empty() && std::sscanf(uid_line.c_str(), "Uid: %u", &real) == 1 && real == uid)
+      n += threads;
+  }
+  return n;
+}
+
+// Another box of the same slot (a run's runner beside its compile, two runs of one grader)
+// holding every task it may: the verdicts of the others must not change. The UID's shared
+// RLIMIT_NPROC made their boxes fail to start ("bwrap: Can't fork for pid 1"), which read as
+// the program's compile_error; the same happened by chance under ctest -j2.
+TEST(HostileRun, ABoxOfTheSameSlotHoldingAllItsTasksChangesNoOtherVerdict) {
+  const unsigned slot_uid = 61000;  // Policy{}.slot 0, as every run of this test harness
+  std::thread hog([] {
+    RunOut r = run(sandboxed(
+        "hog.c",
+        "#include <pthread.h>\n#include <sys/select.h>\n"
+        "static void* hold(void* a) { struct timeval tv = {8, 0}; select(0, 0, 0, 0, &tv);"
+        " return a; }\n"
+        "int main(void) { pthread_t t[128]; int n = 0;\n"
+        "  while (n < 128 && pthread_create(&t[n], 0, hold, 0) == 0) n++;\n"
+        "  while (n > 0) pthread_join(t[--n], 0); return 0; }\n"));
+    EXPECT_EQ(r.run["verdict"], "ok") << r.run.dump(1);
+  });
+  int held = 0;
+  for (int i = 0; i < 300 && (held = tasks_of_uid(slot_uid)) < 30; ++i) ::usleep(20000);
+  RunOut garbage =
+      run(sandboxed("garbage.c",
+                    "#include <unistd.h>\n"
+                    "int main(void) { write(3, \"\\xff\\xff\\xff\\x7fjunk\", 8); return 0; }\n"));
+  RunOut cxx =
+      run(sandboxed("ok.cpp", "#include <cstdio>\nint main() { std::puts(\"built\"); }\n"));
+  hog.join();
+  ASSERT_GE(held, 30) << "the hog never held its tasks";
+  EXPECT_EQ(garbage.run["verdict"], "runtime_error") << garbage.run.dump(1);
+  EXPECT_EQ(cxx.run["verdict"], "ok") << cxx.run.dump(1);
+  EXPECT_EQ(cxx.run.value("stdout", ""), "built\n");
 }
 
 }  // namespace
