@@ -21,4 +21,11 @@ endforeach()
 
 gtest_discover_tests(labs_corpus_test
   DISCOVERY_TIMEOUT 60
+  TEST_FILTER -ReferenceLabsContactSheet.*
   PROPERTIES TIMEOUT 180 LABELS labs)
+# The contact sheet runs every reference program in one test: a minute here, several on a
+# loaded machine.
+add_test(NAME ReferenceLabsContactSheet.ShowsEveryCaptureOfEveryProgramLabelled
+         COMMAND labs_corpus_test --gtest_filter=ReferenceLabsContactSheet.*)
+set_tests_properties(ReferenceLabsContactSheet.ShowsEveryCaptureOfEveryProgramLabelled
+                     PROPERTIES TIMEOUT 1200 LABELS labs)
