@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace glgrade::script {
 namespace {
@@ -19,14 +20,82 @@ using nlohmann::json;
 constexpr int kMaxWindow = 4096;
 constexpr int kMaxRepeat = 10000;
 constexpr double kMaxMs = 24 * 3600 * 1000.0;
+constexpr int kMaxDepth = 8;  // a script nests 4 deep; nlohmann's dump() recurses
+
+// A value as messages show it: at most a short prefix, since a script may hold a megabyte.
+std::string shown(const json& v) {
+  std::string s = v.dump(-1, ' ', true, json::error_handler_t::replace);
+  if (s.size() <= 40) return s;
+  return s.substr(0, 32) + "...\" (" + std::to_string(s.size()) + " bytes)";
+}
+
+// Before anything reads the script: every string and key within kMaxStringBytes, nesting within
+// kMaxDepth. Iterative, as the nesting is what it bounds.
+void bound_values(const json& root) {
+  struct Item {
+    const json* v;
+    int depth;
+    std::string where;
+  };
+  std::vector<Item> todo = {{&root, 0, "script"}};
+  auto too_long = [](const std::string& str) { return str.size() > kMaxStringBytes; };
+  while (!todo.empty()) {
+    Item it = std::move(todo.back());
+    todo.pop_back();
+    if (it.depth > kMaxDepth) fail(it.where, "nested deeper than " + std::to_string(kMaxDepth));
+    if (it.v->is_string() && too_long(it.v->get_ref<const std::string&>()))
+      fail(it.where,
+           "a string longer than " + std::to_string(kMaxStringBytes) + " bytes: " + shown(*it.v));
+    if (it.v->is_object()) {
+      for (auto e = it.v->begin(); e != it.v->end(); ++e) {
+        if (too_long(e.key()))
+          fail(it.where, "a field name longer than " + std::to_string(kMaxStringBytes) +
+                             " bytes: " + shown(e.key()));
+        const bool steps = it.depth == 0 && e.key() == "steps" && e->is_array();
+        if (!steps) {
+          todo.push_back({&*e, it.depth + 1, it.where});
+          continue;
+        }
+        for (size_t i = 0; i < e->size() && i <= kMaxSteps; ++i)
+          todo.push_back({&(*e)[i], it.depth + 2, "step " + std::to_string(i + 1)});
+      }
+    } else if (it.v->is_array()) {
+      for (const json& e : *it.v) todo.push_back({&e, it.depth + 1, it.where});
+    }
+  }
+}
+
+// What each step asks the program to handle (events()); a new kind of step must say.
+struct StepEvents {
+  double operator()(const Capture&) const { return 0; }  // at_ms waits: counted in events()
+  double operator()(const Key& k) const { return k.repeat; }
+  double operator()(const Mouse&) const { return 1; }
+  double operator()(const Drag& d) const { return d.steps + 2; }
+  double operator()(const Idle& i) const { return i.calls; }
+  double operator()(const Wait&) const { return 0; }  // counted as time in events()
+  double operator()(const Resize&) const { return 1; }
+};
+
+struct EventCount {
+  double asked = 0, waited = 0, last_at = 0;
+  void add(const Step& st) {
+    asked += std::visit(StepEvents{}, st);
+    if (const auto* w = std::get_if<Wait>(&st)) waited += w->ms;
+    if (const auto* c = std::get_if<Capture>(&st); c && c->at_ms)
+      last_at = std::max(last_at, *c->at_ms);
+  }
+  double total(double idle_tick_ms) const {
+    return asked + std::max(waited, last_at) / idle_tick_ms;
+  }
+};
 
 int get_int(const json& v, const std::string& where, const char* field, int lo, int hi) {
   if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v))
-    fail(where, std::string("\"") + field + "\" must be an integer, got " + v.dump());
+    fail(where, std::string("\"") + field + "\" must be an integer, got " + shown(v));
   double d = v.get<double>();
   if (d < lo || d > hi)
     fail(where, std::string("\"") + field + "\" must be between " + std::to_string(lo) + " and " +
-                    std::to_string(hi) + ", got " + v.dump());
+                    std::to_string(hi) + ", got " + shown(v));
   return static_cast<int>(d);
 }
 
@@ -42,7 +111,7 @@ void only_keys(const json& o, const std::string& where, std::initializer_list<co
   for (auto it = o.begin(); it != o.end(); ++it) {
     bool known = false;
     for (const char* k : keys) known = known || it.key() == k;
-    if (!known) fail(where, "unknown field \"" + it.key() + "\"");
+    if (!known) fail(where, "unknown field " + shown(it.key()));
   }
 }
 
@@ -50,7 +119,7 @@ Button get_button(const json& v, const std::string& where) {
   if (v == "left") return Button::left;
   if (v == "middle") return Button::middle;
   if (v == "right") return Button::right;
-  fail(where, "\"button\" must be \"left\", \"middle\" or \"right\", got " + v.dump());
+  fail(where, "\"button\" must be \"left\", \"middle\" or \"right\", got " + shown(v));
 }
 
 std::pair<int, int> get_point(const json& v, const std::string& where, const char* field) {
@@ -60,17 +129,21 @@ std::pair<int, int> get_point(const json& v, const std::string& where, const cha
 }
 
 Step parse_step(const json& s, const std::string& where) {
-  if (!s.is_object()) fail(where, "a step must be an object, got " + s.dump());
+  if (!s.is_object()) fail(where, "a step must be an object, got " + shown(s));
   if (s.contains("capture")) {
     only_keys(s, where + " (capture)", {"capture", "at_ms"});
     const json& n = s["capture"];
     if (!n.is_string() || n.get<std::string>().empty())
       fail(where + " (capture)", "\"capture\" must be a non-empty name");
     std::string name = n.get<std::string>();
+    if (name.size() > kMaxCaptureNameBytes)
+      fail(where + " (capture)", "a capture name has at most " +
+                                     std::to_string(kMaxCaptureNameBytes) + " bytes, got " +
+                                     std::to_string(name.size()) + ": " + shown(n));
     for (char c : name)
       if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
         fail(where + " (capture)",
-             "capture names use only letters, digits, '_', '-' and '.': " + n.dump());
+             "capture names use only letters, digits, '_', '-' and '.': " + shown(n));
     if (name[0] == '.') fail(where + " (capture)", "a capture name cannot start with '.'");
     Capture c{name, std::nullopt};
     if (s.contains("at_ms")) c.at_ms = get_ms(s["at_ms"], where + " (capture)", "at_ms");
@@ -84,8 +157,8 @@ Step parse_step(const json& s, const std::string& where) {
     k.name = s["key"].get<std::string>();
     k.code = key_code(k.name);
     if (k.code < 0)
-      fail(w, "unknown key \"" + k.name +
-                  "\" (use LEFT, RIGHT, UP, DOWN, ESCAPE, SPACE, RETURN or one character)");
+      fail(w, "unknown key " + shown(k.name) +
+                  " (use LEFT, RIGHT, UP, DOWN, ESCAPE, SPACE, RETURN or one character)");
     if (s.contains("repeat")) k.repeat = get_int(s["repeat"], w, "repeat", 1, kMaxRepeat);
     return k;
   }
@@ -98,7 +171,7 @@ Step parse_step(const json& s, const std::string& where) {
     else if (s["mouse"] == "up")
       m.down = false;
     else
-      fail(w, "\"mouse\" must be \"down\" or \"up\", got " + s["mouse"].dump());
+      fail(w, "\"mouse\" must be \"down\" or \"up\", got " + shown(s["mouse"]));
     if (!s.contains("x") || !s.contains("y")) fail(w, "needs \"x\" and \"y\"");
     m.button = s.contains("button") ? get_button(s["button"], w) : Button::left;
     m.x = get_int(s["x"], w, "x", -kMaxWindow, kMaxWindow);
@@ -136,8 +209,8 @@ Step parse_step(const json& s, const std::string& where) {
                   get_int(r[1], w, "height", 1, kMaxWindow)};
   }
   std::string first = s.empty() ? "(empty)" : s.begin().key();
-  fail(where, "unknown step \"" + first +
-                  "\" (expected capture, key, mouse, drag, idle, wait_ms or resize)");
+  fail(where, "unknown step " + shown(first) +
+                  " (expected capture, key, mouse, drag, idle, wait_ms or resize)");
 }
 
 }  // namespace
@@ -179,6 +252,7 @@ const char* button_name(Button b) {
 
 Script parse(const json& j) {
   if (!j.is_object()) throw std::invalid_argument("script: must be a JSON object");
+  bound_values(j);
   only_keys(j, "script", {"window", "steps", "idle_tick_ms", "description"});
   Script s;
   if (j.contains("window")) {
@@ -196,28 +270,44 @@ Script parse(const json& j) {
   }
   if (!j.contains("steps")) fail("script", "needs \"steps\"");
   if (!j["steps"].is_array()) fail("script", "\"steps\" must be an array");
-  if (j["steps"].size() > 100000) fail("script", "more than 100000 steps");
+  if (j["steps"].size() > kMaxSteps)
+    fail("script", "more than " + std::to_string(kMaxSteps) + " steps (" +
+                       std::to_string(j["steps"].size()) + ")");
   int i = 0;
-  std::vector<std::string> names;
+  std::unordered_set<std::string> names;
+  EventCount count;
   for (const json& step : j["steps"]) {
     std::string where = "step " + std::to_string(++i);
     s.steps.push_back(parse_step(step, where));
     // Each capture becomes NAME.png: two of one name would overwrite each other.
     if (const auto* c = std::get_if<Capture>(&s.steps.back())) {
-      for (const std::string& n : names)
-        if (n == c->name) fail(where + " (capture)", "the name \"" + n + "\" is used twice");
-      names.push_back(c->name);
+      if (!names.insert(c->name).second)
+        fail(where + " (capture)", "the name " + shown(c->name) + " is used twice");
+      if (names.size() > kMaxCaptures)
+        fail(where + " (capture)",
+             "a script has at most " + std::to_string(kMaxCaptures) + " captures");
     }
+    count.add(s.steps.back());
+    if (count.total(s.idle_tick_ms) > kMaxEvents)
+      fail(where, "the script asks for more than " + std::to_string(static_cast<long>(kMaxEvents)) +
+                      " events (key presses, mouse events, idle calls, idle ticks waited; "
+                      "docs/script.md)");
   }
   return s;
 }
 
 Script parse_text(const std::string& text) {
+  if (text.size() > kMaxScriptBytes)
+    throw std::invalid_argument("script: larger than " + std::to_string(kMaxScriptBytes) +
+                                " bytes (" + std::to_string(text.size()) + ")");
   json j;
   try {
     j = json::parse(text);
   } catch (const json::parse_error& e) {
-    throw std::invalid_argument(std::string("script: not valid JSON: ") + e.what());
+    // Its "last read" token can be most of the text.
+    std::string why = e.what();
+    if (why.size() > 200) why = why.substr(0, 200) + "...";
+    throw std::invalid_argument("script: not valid JSON: " + why);
   }
   return parse(j);
 }
@@ -226,6 +316,12 @@ Script default_script() {
   Script s;
   s.steps.push_back(Capture{"initial", std::nullopt});
   return s;
+}
+
+double events(const Script& s) {
+  EventCount count;
+  for (const Step& st : s.steps) count.add(st);
+  return count.total(s.idle_tick_ms);
 }
 
 json to_json(const Script& s) {

@@ -50,6 +50,16 @@ struct Script {
   std::vector<Step> steps;
 };
 
+// Bounds of a script (docs/script.md), checked by parse(): what the host can write and the
+// results channel can carry, and what a run can afford within its time limit, so that a script
+// beyond them is refused as bad input instead of ending as the student's fault.
+inline constexpr size_t kMaxScriptBytes = 1 << 20;  // the whole text
+inline constexpr size_t kMaxStringBytes = 1024;     // any string in it
+inline constexpr size_t kMaxCaptureNameBytes = 64;  // NAME.png must fit any file system
+inline constexpr size_t kMaxSteps = 10000;
+inline constexpr size_t kMaxCaptures = 256;   // = run::ResultLimits::max_frames
+inline constexpr double kMaxEvents = 100000;  // events(): what the program is asked to handle
+
 // Throws std::invalid_argument with a message naming the step ("step 3 (key): unknown key
 // \"LEFTT\"...").
 Script parse(const nlohmann::json& j);
@@ -57,6 +67,11 @@ Script parse_text(const std::string& text);
 // The script used when none is given: one capture, "initial", after the first display.
 Script default_script();
 nlohmann::json to_json(const Script& s);
+
+// The events a script asks the program to handle, at most: key presses, mouse events (a drag's
+// down, moves and up), resizes, idle calls, and the idle calls waiting may cost (the virtual
+// time waited, by wait_ms steps or until the last at_ms capture, over idle_tick_ms).
+double events(const Script& s);
 
 // Aux key code for a script key name, or -1.
 int key_code(const std::string& name);
