@@ -28,6 +28,8 @@ pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+# One argument parser for every command line (cli/commands.h).
+find_package(CLI11 2 REQUIRED)
 
 enable_testing()
 
@@ -37,7 +39,7 @@ set(GLGRADE_INCLUDE_DIR ${CMAKE_SOURCE_DIR}/harness/include)
 # Developers may leave out folders that are mid-change: -DGLGRADE_SKIP="tests/compare;bench".
 set(GLGRADE_SKIP "" CACHE STRING "Folders (relative to the source root) not to build")
 
-foreach(dir sandbox harness/script harness/runtime harness/vrml harness/compare harness/build harness/run
+foreach(dir harness/common sandbox harness/script harness/runtime harness/vrml harness/compare harness/build harness/run
             harness/grade server tests bench)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST GLGRADE_SKIP)
     add_subdirectory(${dir})

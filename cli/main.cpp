@@ -1,37 +1,49 @@
-// glgrade: the command line. Each subcommand is a function of its stage.
+// glgrade: the command line. One CLI11 App; each subcommand registers itself (commands.h).
 #include <cstdio>
-#include <cstring>
-#include <string>
 
 #include "commands.h"
 #include "pool_daemon.h"
 
 namespace {
-void usage(FILE* f) {
-  std::fputs(
-      "usage:\n"
-      "  glgrade run FILE... [--script S.json] [--out DIR] [--compiler auto|gcc|tcc]\n"
-      "              [--no-pool] [--no-sandbox]\n"
-      "      compile and run a lab program (or render a .wrl scene) under an event script;\n"
-      "      writes DIR/NAME.png for each capture and DIR/run.json (default DIR: out)\n"
-      "  glgrade pool serve|stop|status\n"
-      "      the per-user daemon that keeps runners warm between runs (started by run)\n"
-      "  glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]\n"
-      "      compare two frames; prints the result as JSON\n",
-      f);
-}
+
+using glgrade::cli::Command;
+
+// Every subcommand, in the order --help lists them.
+Command (*const kCommands[])(CLI::App&) = {
+    glgrade::cli::add_run_command,
+    glgrade::cli::add_compare_command,
+    glgrade::cli::pool::add_pool_command,
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    usage(argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
+  CLI::App app{
+      "glgrade: compiles and runs OpenGL/GLAUX lab programs headlessly under an event script, "
+      "and compares their frames.",
+      "glgrade"};
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  std::vector<Command> commands;
+  for (auto add : kCommands) commands.push_back(add(app));
+  // CLI11 would only say "A subcommand is required" for `glgrade frobnicate`.
+  if (argc > 1 && argv[1][0] != '-') {
+    try {
+      app.get_subcommand(argv[1]);
+    } catch (const CLI::OptionNotFound&) {
+      std::fprintf(stderr,
+                   "glgrade: unknown command \"%s\"\nRun with --help for more information.\n",
+                   argv[1]);
+      return glgrade::cli::kExitBadInput;
+    }
   }
-  std::string cmd = argv[1];
-  if (cmd == "run") return glgrade::cli::run_command(argc - 1, argv + 1);
-  if (cmd == "compare") return glgrade::cli::compare_command(argc - 1, argv + 1);
-  if (cmd == "pool") return glgrade::cli::pool::pool_command(argc - 1, argv + 1);
-  std::fprintf(stderr, "glgrade: unknown command \"%s\"\n", cmd.c_str());
-  usage(stderr);
-  return 2;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help is a ParseError too, whose status is 0; every real usage error is exit 2.
+    return app.exit(e) == 0 ? glgrade::cli::kExitOk : glgrade::cli::kExitBadInput;
+  }
+  for (const Command& c : commands)
+    if (c.app->parsed()) return c.run();
+  return glgrade::cli::kExitBadInput;  // unreachable: require_subcommand(1)
 }

@@ -198,19 +198,17 @@ class Daemon {
   std::map<int, std::unique_ptr<run::RunnerPool>> pools_;
 };
 
-int serve(int argc, char** argv) {
-  double idle = 600;
+struct ServeArgs {
+  double idle_seconds = 600;
   int ready_fd = -1;
-  sandbox::Isolation first = sandbox::Isolation::sandboxed;
-  for (int i = 2; i + 1 < argc; i += 2) {
-    std::string k = argv[i], v = argv[i + 1];
-    if (k == "--idle-seconds")
-      idle = std::atof(v.c_str());
-    else if (k == "--ready-fd")
-      ready_fd = std::atoi(v.c_str());
-    else if (k == "--isolation")
-      first = v == "none" ? sandbox::Isolation::unsafe_none : sandbox::Isolation::sandboxed;
-  }
+  std::string isolation = "sandboxed";
+};
+
+int serve(const ServeArgs& args) {
+  const double idle = args.idle_seconds;
+  const int ready_fd = args.ready_fd;
+  const sandbox::Isolation first =
+      args.isolation == "none" ? sandbox::Isolation::unsafe_none : sandbox::Isolation::sandboxed;
   ::signal(SIGPIPE, SIG_IGN);
   const std::string path = socket_path();
   if (std::string why = ensure_private_dir(fs::path(path).parent_path().string()); !why.empty()) {
@@ -307,14 +305,27 @@ void spawn_daemon(sandbox::Isolation isolation) {
   _exit(127);
 }
 
-int pool_command(int argc, char** argv) {
-  std::string sub = argc > 1 ? argv[1] : "";
-  if (sub == "serve") return serve(argc, argv);
-  if (sub == "stop" || sub == "status") return request(sub.c_str());
-  std::fputs(
-      "usage: glgrade pool serve [--idle-seconds N] [--isolation sandboxed|none] | stop | status\n",
-      stderr);
-  return 2;
+Command add_pool_command(CLI::App& app) {
+  CLI::App* pool = app.add_subcommand(
+      "pool", "The per-user daemon that keeps runners warm between runs (started by run)");
+  pool->require_subcommand(1);
+  auto a = std::make_shared<ServeArgs>();
+  CLI::App* serve_cmd = pool->add_subcommand("serve", "Serve runs on the pool's socket");
+  serve_cmd
+      ->add_option("--idle-seconds", a->idle_seconds, "leave after this long without a request")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  serve_cmd->add_option("--isolation", a->isolation, "the isolation of the first runners it starts")
+      ->check(CLI::IsMember({"sandboxed", "none"}))
+      ->capture_default_str();
+  serve_cmd->add_option("--ready-fd", a->ready_fd, "write \"ready\" to this descriptor when warm")
+      ->check(CLI::NonNegativeNumber);
+  CLI::App* stop = pool->add_subcommand("stop", "Ask the daemon to leave");
+  pool->add_subcommand("status", "Print the daemon's pid and identity");
+  return {pool, [=] {
+            if (serve_cmd->parsed()) return serve(*a);
+            return request(stop->parsed() ? "stop" : "status");
+          }};
 }
 
 }  // namespace glgrade::cli::pool

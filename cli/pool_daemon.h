@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "commands.h"
 #include "run/run.h"
 
 namespace glgrade::cli::pool {
@@ -34,6 +35,6 @@ void spawn_daemon(sandbox::Isolation isolation);
 
 // glgrade pool serve [--idle-seconds N] [--isolation sandboxed|none] [--ready-fd FD]
 //             | stop | status
-int pool_command(int argc, char** argv);
+Command add_pool_command(CLI::App& app);
 
 }  // namespace glgrade::cli::pool

@@ -26,7 +26,7 @@ target_compile_options(glgrade_compare_core PRIVATE -Wall -Wextra)
 
 # Everything: core + PNG loading/evidence writing (OpenImageIO) + the CLI entry point.
 add_library(glgrade_compare STATIC image_io.cpp evidence_io.cpp cli.cpp)
-target_link_libraries(glgrade_compare PUBLIC glgrade_compare_core PRIVATE PkgConfig::OIIO)
+target_link_libraries(glgrade_compare PUBLIC glgrade_compare_core PRIVATE PkgConfig::OIIO glgrade_common CLI11::CLI11)
 target_compile_options(glgrade_compare PRIVATE -Wall -Wextra)
 
 # Standalone entry point for local testing; the `glgrade` binary calls cli_main() itself.

@@ -1,10 +1,11 @@
 #include "harness/compare/cli.h"
 
+#include <CLI/CLI.hpp>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
+#include "common/read_file.h"
 #include "harness/compare/compare.h"
 #include "harness/compare/evidence_io.h"
 #include "harness/compare/image_io.h"
@@ -13,59 +14,36 @@
 namespace glgrade::compare {
 namespace {
 
-constexpr const char* kUsage =
-    "usage: glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]\n"
-    "  Compares a submitted frame with the reference and prints the result as JSON.\n"
-    "  --settings S.json  comparison settings (see docs/compare.md); a relative \"mask\"\n"
-    "                     path is taken relative to the settings file\n"
-    "  --out DIR          write evidence images (diff, FLIP heatmap, side-by-side) to DIR\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("cannot read settings file '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+// Settings are a few hundred bytes; the cap only keeps a wrong path from being read whole.
+constexpr size_t kMaxSettingsBytes = 1 << 20;
 
 }  // namespace
 
 int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  // The same parser as every other glgrade command (cli/commands.h).
+  CLI::App app{"Compares a submitted frame with the reference and prints the result as JSON.",
+               "glgrade compare"};
+  std::vector<std::string> positional;
+  std::string settings_path, out_dir;
+  app.add_option("REF.png SUB.png", positional, "the reference frame, then the submitted one")
+      ->expected(2)
+      ->required();
+  app.add_option("--settings", settings_path,
+                 "comparison settings (docs/compare.md); a relative \"mask\" path is taken "
+                 "relative to the settings file");
+  app.add_option("--out", out_dir,
+                 "write evidence images (diff, FLIP heatmap, side-by-side) to this folder");
   try {
-    std::vector<std::string> positional;
-    std::string settings_path, out_dir;
-    for (size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&](const std::string& flag) -> std::string {
-        if (a.size() > flag.size() && a.compare(0, flag.size() + 1, flag + "=") == 0) {
-          return a.substr(flag.size() + 1);
-        }
-        if (i + 1 >= args.size()) throw UsageError("option " + flag + " needs a value");
-        return args[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        out << kUsage;
-        return 0;
-      } else if (a == "--settings" || a.rfind("--settings=", 0) == 0) {
-        settings_path = value("--settings");
-      } else if (a == "--out" || a.rfind("--out=", 0) == 0) {
-        out_dir = value("--out");
-      } else if (a.size() > 1 && a[0] == '-') {
-        throw UsageError("unknown option '" + a + "'");
-      } else {
-        positional.push_back(a);
-      }
-    }
-    if (positional.size() != 2) throw UsageError("expected REF.png and SUB.png");
-
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 pops from the back
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e, out, err) == 0 ? 0 : 2;
+  }
+  try {
     Settings settings;
     cv::Mat care;
     if (!settings_path.empty()) {
-      settings = parse_settings(read_file(settings_path));
+      settings = parse_settings(read_file(settings_path, kMaxSettingsBytes));
       if (!settings.mask.empty()) {
         std::filesystem::path mask = settings.mask;
         if (mask.is_relative()) mask = std::filesystem::path(settings_path).parent_path() / mask;
@@ -80,8 +58,8 @@ int run_cli(const std::vector<std::string>& args, std::ostream& out, std::ostrea
     if (!out_dir.empty()) paths = write_evidence(out_dir, c.evidence);
     out << to_json(c.result, paths).dump(2) << "\n";
     return 0;
-  } catch (const UsageError& e) {
-    err << "glgrade compare: " << e.what() << "\n" << kUsage;
+  } catch (const FileError& e) {
+    err << "glgrade compare: cannot read the settings: " << e.what() << "\n";
   } catch (const SettingsError& e) {
     err << "glgrade compare: " << e.what() << "\n";
   } catch (const ImageError& e) {

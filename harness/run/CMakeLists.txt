@@ -4,7 +4,7 @@ find_package(OpenSSL REQUIRED)
 
 add_library(glgrade_run STATIC image_file.cpp install.cpp pool.cpp report.cpp results.cpp run.cpp staging.cpp steps.cpp)
 target_include_directories(glgrade_run PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/harness)
-target_link_libraries(glgrade_run PUBLIC glgrade_build glgrade_script glgrade_sandbox
+target_link_libraries(glgrade_run PUBLIC glgrade_build glgrade_script glgrade_sandbox glgrade_common
   nlohmann_json::nlohmann_json PRIVATE PkgConfig::PNG OpenSSL::Crypto)
 if(TARGET glgrade-vrml)
   set(vrml_renderer $<TARGET_FILE:glgrade-vrml>)

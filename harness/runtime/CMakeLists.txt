@@ -41,7 +41,7 @@ find_library(GLGRADE_LIBTCC NAMES libtcc.a tcc REQUIRED)
 find_path(GLGRADE_LIBTCC_INCLUDE libtcc.h REQUIRED)
 add_executable(glgrade-runner runner/main.cpp runner/load_so.cpp runner/load_tcc.cpp)
 target_include_directories(glgrade-runner PRIVATE ${GLGRADE_LIBTCC_INCLUDE})
-target_link_libraries(glgrade-runner PRIVATE glgrade_runtime ${GLGRADE_LIBTCC} ${CMAKE_DL_LIBS})
+target_link_libraries(glgrade-runner PRIVATE glgrade_runtime glgrade_common ${GLGRADE_LIBTCC} ${CMAKE_DL_LIBS})
 set_target_properties(glgrade-runner PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/runtime
   BUILD_RPATH "$ORIGIN")

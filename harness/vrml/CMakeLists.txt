@@ -16,7 +16,7 @@ add_library(glgrade_vrml STATIC
 )
 target_include_directories(glgrade_vrml PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(glgrade_vrml SYSTEM PUBLIC ${COIN_INCLUDE_DIR})
-target_link_libraries(glgrade_vrml PUBLIC glgrade_script PkgConfig::OSMESA ${COIN_LIBRARY}
+target_link_libraries(glgrade_vrml PUBLIC glgrade_script glgrade_common PkgConfig::OSMESA ${COIN_LIBRARY}
                                           nlohmann_json::nlohmann_json)
 target_compile_options(glgrade_vrml PRIVATE -Wall -Wextra)
 

@@ -4,11 +4,10 @@
 // reports goes out on fd 3 (harness/protocol/channel.h); stderr is only for a person running it
 // by hand.
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "common/read_file.h"
 #include "player.h"
 #include "protocol/channel.h"
 
@@ -51,12 +50,11 @@ int main(int argc, char** argv) {
   if (script_path.empty()) {
     run.script = glgrade::script::default_script();
   } else {
-    std::ifstream in(script_path);
-    if (!in) return grader_fault("cannot open the script " + script_path);
-    std::stringstream text;
-    text << in.rdbuf();
     try {
-      run.script = glgrade::script::parse_text(text.str());
+      run.script = glgrade::script::parse_text(
+          glgrade::read_file(script_path, glgrade::script::kMaxScriptBytes));
+    } catch (const glgrade::FileError& e) {
+      return grader_fault(std::string("cannot read the script: ") + e.what());
     } catch (const std::invalid_argument& e) {
       return grader_fault(e.what());
     }

@@ -94,7 +94,7 @@ TEST_F(Cli, UsageErrorsAreExitTwo) {
   EXPECT_EQ(run({path("ref.png"), path("sub.png"), "--frobnicate"}), 2);
   EXPECT_EQ(run({path("ref.png"), path("sub.png"), "--out"}), 2);
   EXPECT_EQ(run({"--help"}), 0);
-  EXPECT_NE(out_.str().find("usage"), std::string::npos);
+  EXPECT_NE(out_.str().find("Usage"), std::string::npos);
 }
 
 TEST_F(Cli, CliMainTakesTheSubcommandAsArgvZero) {

@@ -1,15 +1,16 @@
 #include <dlfcn.h>
 #include <libtcc.h>
 
-#include <fstream>
 #include <sstream>
 
+#include "common/read_file.h"
 #include "load.h"
 
 namespace glgrade::runner {
 namespace {
 
 constexpr size_t kDiagnosticsCap = 64 << 10;
+constexpr size_t kFileCap = 16 << 20;  // above the host's own caps on uploads and the wrap list
 
 struct Diagnostics {
   std::string text;
@@ -21,14 +22,6 @@ void on_error(void* opaque, const char* message) {
   if (d->quiet || d->text.size() >= kDiagnosticsCap) return;
   d->text += message;
   d->text += '\n';
-}
-
-std::string read_file(const std::string& path, bool* ok) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *ok = static_cast<bool>(in) || in.eof();
-  return ss.str();
 }
 
 // Visual C linked what `#pragma comment(lib, "opengl32.lib")` named; tcc would look the
@@ -54,10 +47,9 @@ std::string without_pragma_comment_lib(std::string text) {
 }
 
 // "--wrap=NAME" per line.
-std::vector<std::string> wrapped_names(const std::string& path, bool* ok) {
+std::vector<std::string> wrapped_names(const std::string& path) {
   std::vector<std::string> names;
-  std::string text = read_file(path, ok);
-  std::istringstream in(text);
+  std::istringstream in(glgrade::read_file(path, kFileCap));
   for (std::string line; std::getline(in, line);)
     if (line.rfind("--wrap=", 0) == 0) names.push_back(line.substr(7));
   return names;
@@ -77,10 +69,15 @@ void warm_up_tcc(const std::vector<std::string>& include_dirs) {
 
 Loaded compile_with_tcc(const TccRequest& r) {
   Loaded l;
-  bool ok = false;
-  const std::vector<std::string> wrapped = wrapped_names(r.wrap_list, &ok);
-  if (!ok || wrapped.empty()) {
-    l.error = "glgrade: cannot read the wrap list " + r.wrap_list;
+  std::vector<std::string> wrapped;
+  try {
+    wrapped = wrapped_names(r.wrap_list);
+  } catch (const glgrade::FileError& e) {
+    l.error = std::string("glgrade: cannot read the wrap list: ") + e.what();
+    return l;
+  }
+  if (wrapped.empty()) {
+    l.error = "glgrade: the wrap list " + r.wrap_list + " is empty";
     return l;
   }
   // Never deleted: the program's code and data live in the state's memory.
@@ -95,9 +92,11 @@ Loaded compile_with_tcc(const TccRequest& r) {
   tcc_add_include_path(s, ".");
   tcc_define_symbol(s, "main", "glgrade_user_main");
   for (const std::string& src : r.sources) {
-    std::string text = read_file(src, &ok);
-    if (!ok) {
-      l.error = "cannot read " + src;
+    std::string text;
+    try {
+      text = glgrade::read_file(src, kFileCap);
+    } catch (const glgrade::FileError& e) {
+      l.error = e.what();
       return l;
     }
     // The prefix is included first, as gcc's -include does; #line keeps the student's names

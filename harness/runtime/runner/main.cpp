@@ -12,11 +12,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/read_file.h"
 #include "core/runtime.h"
 #include "load.h"
 #include "trace/trace.h"
@@ -119,10 +118,8 @@ bool read_program_line(Args* a) {
 bool load_script(const Args& a) {
   if (a.script.empty()) return true;
   try {
-    std::ifstream in(a.script);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    rt::load_script(glgrade::script::parse_text(ss.str()));
+    rt::load_script(glgrade::script::parse_text(
+        glgrade::read_file(a.script, glgrade::script::kMaxScriptBytes)));
     return true;
   } catch (const std::exception& e) {
     rt::fault("grader", std::string("runner: the host passed a bad script: ") + e.what());
