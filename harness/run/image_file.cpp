@@ -3,7 +3,9 @@
 #include <openssl/evp.h>
 #include <png.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 
 namespace glgrade::run {
@@ -13,7 +15,7 @@ namespace glgrade::run {
 std::string write_png(const std::string& path, int w, int h, const std::vector<uint8_t>& rgba) {
   if (rgba.size() != static_cast<size_t>(w) * h * 4) return "pixel buffer does not match the size";
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), std::fclose);
-  if (!f) return "cannot create " + path;
+  if (!f) return "cannot create " + path + ": " + std::strerror(errno);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {

@@ -102,19 +102,25 @@ json step_json(const sandbox::Result& r) {
 
 double report_run(json& j, const sandbox::Result& r, const Results& res,
                   const std::string& out_dir) {
+  const auto tw = std::chrono::steady_clock::now();
+  json errors = json::array();
+  j["captures"] = captures_json(res, out_dir, &errors);
+  const double writing_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tw).count();
   std::string detail;
   j["verdict"] = verdict_of(r, res, &detail);
+  // A capture the host could not keep is the grader's failure, whatever the program did: the
+  // run cannot be graded as it was seen.
+  if (!errors.empty() && j["verdict"] != "internal_error") {
+    j["verdict"] = "internal_error";
+    detail = "the grader could not keep a capture: " + errors.front().get<std::string>();
+  }
   j["verdict_detail"] = detail;
   j["outcome"] = outcome_of(r, res);
   if (r.signal)
     j["signal"] = sandbox::signal_name(r.signal);
   else
     j["exit_code"] = r.exit_code;
-  const auto tw = std::chrono::steady_clock::now();
-  json errors = json::array();
-  j["captures"] = captures_json(res, out_dir, &errors);
-  const double writing_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tw).count();
   if (res.window) {
     json w = *res.window;
     w.erase("type");

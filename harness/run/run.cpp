@@ -179,6 +179,20 @@ json run_vrml(json j, const Staged& st, const View& v, const Options& o, double 
   return finish(std::move(j), r, res, o, staging_ms, 0.0, run_ms, t0);
 }
 
+// The output folder, made (with its parents) and tried with a file, before anything runs: one
+// that cannot be made or written is the caller's input, not a fault of the grader.
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("--out " + dir + ": cannot create the folder: " + ec.message());
+  std::string probe = dir + "/.glgrade-write-test-XXXXXX";
+  int fd = ::mkstemp(probe.data());
+  if (fd < 0)
+    throw InputError("--out " + dir + ": cannot write into the folder: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 }  // namespace
 
 StepLimits::StepLimits() {
@@ -196,13 +210,13 @@ json run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool scene = std::any_of(o.files.begin(), o.files.end(),
                                  [](const std::string& f) { return build::extension(f) == "wrl"; });
+  prepare_out_dir(o.out_dir);  // InputError
   std::unique_ptr<WarmRunner> warm = o.pool && !scene ? o.pool->take() : nullptr;
   Staged st = stage(o.files, o.install.include_dir, warm ? warm->work : "");  // InputError
   if (warm) warm->work.clear();  // the Staged owns the folder now
   const double staging_ms = ms_since(t0);
   if (o.compiler == build::Compiler::tcc && !st.vrml && !st.tcc_unsuitable.empty())
     throw InputError("--compiler tcc cannot build this submission: " + st.tcc_unsuitable);
-  fs::create_directories(o.out_dir);
 
   json j;
   j["program"] = st.main_name;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "protocol/channel.h"
+#include "run/report.h"
 
 namespace glgrade::run {
 namespace {
@@ -76,6 +77,33 @@ TEST(ResultsTest, FieldsOfTheWrongTypeEndTheParseWithoutThrowing) {
   EXPECT_NE(r.error, "");
   EXPECT_NE(parse_results(message({{"type", "nonsense"}})).error.find("unknown"),
             std::string::npos);
+}
+
+// What the host fails to do is never the program's fault, and never "ok": a capture listed
+// with its digest but no file would be graded as if it were there.
+TEST(ReportTest, ACaptureTheHostCannotWriteIsAnInternalError) {
+  const Results res = parse_results(frame("initial", 2, 2) + message({{"type", "script_done"}}));
+  ASSERT_EQ(res.frames.size(), 1u);
+  sandbox::Result r;  // the sandbox's account: the program finished cleanly
+  r.verdict = sandbox::Verdict::ok;
+  r.exit_code = 0;
+  json j;
+  report_run(j, r, res, testing::TempDir() + "/no such folder/out");
+  EXPECT_EQ(j["verdict"], "internal_error") << j.dump();
+  EXPECT_NE(j["verdict_detail"].get<std::string>().find("initial.png"), std::string::npos)
+      << j["verdict_detail"];
+  EXPECT_EQ(j["outcome"], "finished");
+}
+
+TEST(ReportTest, ACaptureWrittenIsOk) {
+  const Results res = parse_results(frame("initial", 2, 2) + message({{"type", "script_done"}}));
+  sandbox::Result r;
+  r.verdict = sandbox::Verdict::ok;
+  r.exit_code = 0;
+  json j;
+  report_run(j, r, res, testing::TempDir());
+  EXPECT_EQ(j["verdict"], "ok") << j.dump();
+  EXPECT_FALSE(j.contains("host_errors"));
 }
 
 }  // namespace
