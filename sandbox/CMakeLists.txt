@@ -16,5 +16,5 @@ add_library(glgrade_sandbox STATIC
 )
 # The repository root, so that includes read "sandbox/..." and "harness/protocol/...".
 target_include_directories(glgrade_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(glgrade_sandbox PUBLIC PkgConfig::SECCOMP LibArchive::LibArchive
+target_link_libraries(glgrade_sandbox PUBLIC glgrade_common PkgConfig::SECCOMP LibArchive::LibArchive
                       Threads::Threads)

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <set>
 
+#include "common/file_names.h"
+
 namespace glgrade::sandbox {
 namespace {
 
@@ -28,6 +30,44 @@ std::string check_component(const std::string& part) {
   return {};
 }
 
+// A student's name in a message: short, and without the bytes that made it unacceptable.
+std::string shown(const std::string& name) {
+  std::string s;
+  for (unsigned char c : name.substr(0, 80))
+    s += c < 0x20 || c == 0x7f ? '?' : static_cast<char>(c);
+  return "\"" + s + (name.size() > 80 ? "...\"" : "\"");
+}
+
+std::vector<std::string> components(const std::string& path) {
+  std::vector<std::string> parts;
+  size_t i = 0;
+  for (size_t j; (j = path.find('/', i)) != std::string::npos; i = j + 1)
+    parts.push_back(path.substr(i, j - i));
+  parts.push_back(path.substr(i));
+  return parts;
+}
+
+// "name_2.c" for the second "name.c".
+std::string numbered(const std::string& path, int n) {
+  const size_t slash = path.rfind('/');
+  const size_t leaf = slash == std::string::npos ? 0 : slash + 1;
+  size_t dot = path.rfind('.');
+  if (dot == std::string::npos || dot <= leaf) dot = path.size();
+  return path.substr(0, dot) + "_" + std::to_string(n) + path.substr(dot);
+}
+
+// Fits `path` in `max` bytes by cutting its leaf before the extension; "" if it cannot.
+std::string shortened(const std::string& path, size_t max) {
+  if (path.size() <= max) return path;
+  const size_t slash = path.rfind('/');
+  const size_t leaf = slash == std::string::npos ? 0 : slash + 1;
+  size_t dot = path.rfind('.');
+  if (dot == std::string::npos || dot <= leaf || path.size() - dot > 16) dot = path.size();
+  const size_t cut = path.size() - max;
+  if (dot - leaf < cut + 4) return "";  // a few characters of the name itself stay
+  return path.substr(0, dot - cut) + path.substr(dot);
+}
+
 struct ArchiveCloser {
   archive* a;
   ~ArchiveCloser() { archive_read_free(a); }
@@ -37,8 +77,8 @@ struct ArchiveCloser {
 
 std::string check_upload_name(const std::string& name, const UploadLimits& limits) {
   if (name.empty()) return "empty name";
-  if (name.size() > limits.max_name_bytes) return "name longer than " +
-                                                   std::to_string(limits.max_name_bytes) + " bytes";
+  if (name.size() > limits.max_name_bytes)
+    return "name longer than " + std::to_string(limits.max_name_bytes) + " bytes";
   if (name[0] == '/') return "absolute path: " + name;
   int depth = 0;
   size_t i = 0;
@@ -51,9 +91,60 @@ std::string check_upload_name(const std::string& name, const UploadLimits& limit
     ++depth;
     i = j + 1;
   }
-  if (depth > limits.max_depth) return "nested deeper than " + std::to_string(limits.max_depth) +
-                                       " levels: " + name;
+  if (depth > limits.max_depth)
+    return "nested deeper than " + std::to_string(limits.max_depth) + " levels: " + name;
   return {};
+}
+
+std::string check_student_name(const std::string& name, const UploadLimits& limits) {
+  if (name.empty()) return "a file without a name";
+  if (name[0] == '/') return shown(name) + ": an absolute path; send the file alone or in a zip";
+  const std::vector<std::string> parts = components(name);
+  for (const std::string& part : parts)
+    if (std::string why = why_not_a_student_name(part); !why.empty())
+      return shown(name) + ": " + (parts.size() > 1 ? shown(part) + " is " : "") + why;
+  if (parts.size() > static_cast<size_t>(limits.max_depth))
+    return shown(name) + ": nested deeper than " + std::to_string(limits.max_depth) +
+           " levels; put the files in fewer folders";
+  return {};
+}
+
+std::string assign_staged_names(const std::vector<std::string>& student_names,
+                                const UploadLimits& limits, std::vector<StagedName>* out) {
+  out->assign(student_names.size(), {});
+  std::vector<std::string> safe(student_names.size());
+  for (size_t i = 0; i < student_names.size(); ++i) {
+    const std::string& name = student_names[i];
+    if (std::string why = check_student_name(name, limits); !why.empty()) return why;
+    std::string path;
+    for (const std::string& part : components(name))
+      path += (path.empty() ? "" : "/") + safe_file_name(part);
+    safe[i] = shortened(path, limits.max_name_bytes);
+    if (safe[i].empty())
+      return shown(name) + ": its folders' names are longer than " +
+             std::to_string(limits.max_name_bytes) + " bytes; rename them shorter";
+  }
+  // Names that are safe as they are keep them; the others are numbered around them.
+  std::set<std::string> used;
+  for (size_t i = 0; i < student_names.size(); ++i)
+    if (safe[i] == student_names[i] && used.insert(safe[i]).second)
+      (*out)[i] = {student_names[i], safe[i]};
+  for (size_t i = 0; i < student_names.size(); ++i) {
+    if (!(*out)[i].staged.empty()) continue;
+    std::string staged = safe[i];
+    for (int n = 2; used.count(staged); ++n)
+      staged = numbered(shortened(safe[i], limits.max_name_bytes - 8), n);
+    used.insert(staged);
+    (*out)[i] = {student_names[i], staged};
+  }
+  return {};
+}
+
+std::vector<StagedName> staged_names(const std::vector<UploadedFile>& files) {
+  std::vector<StagedName> names;
+  for (const UploadedFile& f : files)
+    names.push_back({f.student_name.empty() ? f.name : f.student_name, f.name});
+  return names;
 }
 
 std::string check_uploads(const std::vector<UploadedFile>& files, const UploadLimits& limits) {
@@ -85,7 +176,10 @@ std::string check_uploads(const std::vector<UploadedFile>& files, const UploadLi
 bool looks_like_archive(std::string_view d) {
   auto starts = [&](std::string_view magic) { return d.substr(0, magic.size()) == magic; };
   if (starts("PK\x03\x04") || starts("PK\x05\x06")) return true;  // zip, empty zip
-  if (starts("\x1f\x8b") || starts("BZh") || starts("\xfd" "7zXZ")) return true;
+  if (starts("\x1f\x8b") || starts("BZh") ||
+      starts("\xfd"
+             "7zXZ"))
+    return true;
   return d.size() >= 262 && d.substr(257, 5) == "ustar";
 }
 
@@ -114,13 +208,13 @@ std::string extract_archive(std::string_view data, const UploadLimits& limits,
     if (type == AE_IFDIR) {
       // Folders are implied by the files in them; their names are checked all the same.
       while (!name.empty() && name.back() == '/') name.pop_back();
-      if (std::string err = check_upload_name(name, limits); !err.empty()) return err;
+      if (std::string err = check_student_name(name, limits); !err.empty()) return err;
       continue;
     }
     if (archive_entry_hardlink(e) || archive_entry_symlink(e) || type != AE_IFREG) {
-      return "not a regular file: " + name;
+      return "not a regular file: " + shown(name);
     }
-    if (std::string err = check_upload_name(name, limits); !err.empty()) return err;
+    if (std::string err = check_student_name(name, limits); !err.empty()) return err;
     if (out->size() >= limits.max_files) {
       return "more than " + std::to_string(limits.max_files) + " files";
     }
@@ -141,7 +235,17 @@ std::string extract_archive(std::string_view data, const UploadLimits& limits,
     out->push_back(std::move(f));
   }
   if (rc != ARCHIVE_EOF) {
-    return std::string("damaged archive: ") + (archive_error_string(a) ? archive_error_string(a) : "");
+    return std::string("damaged archive: ") +
+           (archive_error_string(a) ? archive_error_string(a) : "");
+  }
+  std::vector<std::string> student;
+  for (const UploadedFile& f : *out) student.push_back(f.name);
+  std::vector<StagedName> names;
+  if (std::string err = assign_staged_names(student, limits, &names); !err.empty()) return err;
+  for (size_t i = 0; i < out->size(); ++i) {
+    UploadedFile& f = (*out)[i];
+    if (names[i].staged != f.name) f.student_name = f.name;
+    f.name = names[i].staged;
   }
   return check_uploads(*out, limits);
 }
@@ -167,7 +271,8 @@ std::string write_uploads(int dirfd, const std::vector<UploadedFile>& files) {
       start = p + 1;
     }
     std::string leaf = f.name.substr(start);
-    int fd = ::openat(dir, leaf.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    int fd =
+        ::openat(dir, leaf.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     ::close(dir);
     if (fd < 0) return f.name + ": " + std::strerror(errno);
     size_t off = 0;

@@ -22,10 +22,19 @@ bool is_space(char c) {
 }  // namespace
 
 IncludeResolver::IncludeResolver(std::vector<std::string> candidates,
-                                 std::function<bool(const std::string&)> exists)
-    : candidates_(std::move(candidates)), exists_(std::move(exists)) {}
+                                 std::function<bool(const std::string&)> exists,
+                                 std::map<std::string, std::string> renamed)
+    : candidates_(std::move(candidates)), exists_(std::move(exists)), renamed_(std::move(renamed)) {
+  for (const auto& [student, staged] : renamed_) candidates_.push_back(student);
+}
 
 std::string IncludeResolver::resolve(const std::string& written) const {
+  std::string s = spelling(written);
+  auto it = renamed_.find(s);
+  return it == renamed_.end() ? s : it->second;
+}
+
+std::string IncludeResolver::spelling(const std::string& written) const {
   std::string p = written;
   while (p.rfind("./", 0) == 0) p = p.substr(2);
   if (p.empty() || p[0] == '/') return written;  // absolute: left to the compiler (and sandbox)
@@ -82,7 +91,8 @@ std::string fix_includes(const std::string& text, const IncludeResolver& resolve
 }
 
 IncludeResolver make_resolver(const std::vector<std::string>& submission_names,
-                              const std::vector<std::string>& include_dirs) {
+                              const std::vector<std::string>& include_dirs,
+                              const std::map<std::string, std::string>& renamed) {
   namespace fs = std::filesystem;
   std::vector<std::string> candidates = submission_names;
   for (const std::string& root : include_dirs) {
@@ -113,7 +123,7 @@ IncludeResolver make_resolver(const std::vector<std::string>& submission_names,
     for (const auto& f : fs::directory_iterator(root + "/GL", ec))
       if (f.is_regular_file(ec)) candidates.push_back("GL/" + f.path().filename().string());
   }
-  return IncludeResolver(std::move(candidates), exists);
+  return IncludeResolver(std::move(candidates), exists, renamed);
 }
 
 }  // namespace glgrade::build

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,23 +21,29 @@ struct IncludeFix {
 // compiler can find whose case might differ: the submission's files and glgrade's headers.
 class IncludeResolver {
  public:
+  // `renamed`: submitted files staged under another name, by the name the student wrote.
   IncludeResolver(std::vector<std::string> candidates,
-                  std::function<bool(const std::string&)> exists);
+                  std::function<bool(const std::string&)> exists,
+                  std::map<std::string, std::string> renamed = {});
   // The spelling to use for `written` (already with '/' separators).
   std::string resolve(const std::string& written) const;
 
  private:
+  std::string spelling(const std::string& written) const;
   std::vector<std::string> candidates_;
   std::function<bool(const std::string&)> exists_;
+  std::map<std::string, std::string> renamed_;
 };
 
 // Rewrites the #include lines of one source or header file.
 std::string fix_includes(const std::string& text, const IncludeResolver& resolver,
                          std::vector<IncludeFix>* fixes = nullptr);
 
-// The resolver for a build: the submission's file names (relative paths), glgrade's include
-// folder, and the system include folders.
+// The resolver for a build: the submission's file names (relative paths, as staged), glgrade's
+// include folder, and the system include folders; `renamed` maps the student's names of files
+// staged under another name to those names (harness/run/staging.h).
 IncludeResolver make_resolver(const std::vector<std::string>& submission_names,
-                              const std::vector<std::string>& include_dirs);
+                              const std::vector<std::string>& include_dirs,
+                              const std::map<std::string, std::string>& renamed = {});
 
 }  // namespace glgrade::build

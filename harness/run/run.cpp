@@ -123,7 +123,7 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   if (!res.compile || res.compile->value("type", "") != "compiled") {
     if (res.compile)
-      *why = res.compile->value("diagnostics", "");
+      *why = st.for_student(res.compile->value("diagnostics", ""));
     else
       *why = std::string("the in-memory compile did not finish: ") + sandbox::to_string(r.verdict) +
              (r.detail.empty() ? "" : " (" + r.detail + ")");
@@ -151,7 +151,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   json& c = j["compile"];
   c["ok"] = b.ok;
   c["compiler"] = "gcc";
-  c["diagnostics"] = b.diagnostics;
+  c["diagnostics"] = st.for_student(b.diagnostics);
   c["diagnostics_truncated"] = b.diagnostics_truncated;
   c["step"] = step_json(b.step);
   if (!b.ok) {
@@ -219,8 +219,11 @@ json run(const Options& o) {
     throw InputError("--compiler tcc cannot build this submission: " + st.tcc_unsuitable);
 
   json j;
-  j["program"] = st.main_name;
-  j["files"] = st.names;
+  j["program"] = st.student_name(st.main_name);
+  json files = json::array();
+  for (const auto& n : st.file_names) files.push_back(n.student);
+  j["files"] = files;
+  j["file_names"] = st.file_names_json();
   j["kind"] = st.vrml ? "vrml" : "glaux";
   j["script"] = script::to_json(o.script);
   j["include_fixes"] = st.include_fixes;

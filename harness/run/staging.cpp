@@ -7,11 +7,11 @@
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <map>
 
 #include "build/compile.h"
 #include "build/includes.h"
+#include "common/read_file.h"
 #include "run.h"
 #include "sandbox/upload.h"
 
@@ -25,28 +25,16 @@ bool is_text_code(const std::string& name) {
   return build::is_source(name) || e == "h" || e == "hpp" || e == "hh" || e == "hxx";
 }
 
-std::string read_file(const std::string& path, uint64_t cap) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  struct stat st;
-  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd);
-    throw InputError(path + ": not a regular file");
+std::string read_upload(const std::string& path, uint64_t cap) {
+  try {
+    return read_file(path, cap);
+  } catch (const FileError& e) {
+    throw InputError(e.what());
   }
-  if (static_cast<uint64_t>(st.st_size) > cap) {
-    ::close(fd);
-    throw InputError(path + ": larger than " + std::to_string(cap >> 20) + " MiB");
-  }
-  std::string data(static_cast<size_t>(st.st_size), '\0');
-  size_t got = 0;
-  while (got < data.size()) {
-    ssize_t n = ::read(fd, data.data() + got, data.size() - got);
-    if (n <= 0) break;
-    got += static_cast<size_t>(n);
-  }
-  ::close(fd);
-  data.resize(got);
-  return data;
+}
+
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
 }
 
 }  // namespace
@@ -71,8 +59,43 @@ Staged::Staged(Staged&& o) noexcept
       main_name(std::move(o.main_name)),
       vrml(o.vrml),
       tcc_unsuitable(std::move(o.tcc_unsuitable)),
-      include_fixes(std::move(o.include_fixes)) {
+      include_fixes(std::move(o.include_fixes)),
+      file_names(std::move(o.file_names)) {
   o.work.clear();
+}
+
+const std::string& Staged::student_name(const std::string& staged) const {
+  for (const auto& n : file_names)
+    if (n.staged == staged) return n.student;
+  return staged;
+}
+
+std::string Staged::for_student(std::string text) const {
+  for (const auto& n : file_names) {
+    if (n.staged == n.student) continue;
+    std::string out;
+    size_t from = 0;
+    for (size_t at; (at = text.find(n.staged, from)) != std::string::npos;) {
+      const size_t end = at + n.staged.size();
+      // "x.c:3:" and "x.c." end the name; "x.cpp" and "ax.c" are other names.
+      const bool ends =
+          end == text.size() || !is_name_char(text[end]) ||
+          (text[end] == '.' && (end + 1 == text.size() || !is_name_char(text[end + 1])));
+      const bool whole = (at == 0 || !is_name_char(text[at - 1])) && ends;
+      out.append(text, from, at - from);
+      out += whole ? n.student : n.staged;
+      from = end;
+    }
+    out.append(text, from, std::string::npos);
+    text = std::move(out);
+  }
+  return text;
+}
+
+nlohmann::json Staged::file_names_json() const {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& n : file_names) a.push_back({{"student", n.student}, {"staged", n.staged}});
+  return a;
 }
 
 Staged::~Staged() {
@@ -85,18 +108,23 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
              const std::string& work) {
   if (files.empty()) throw InputError("no files given");
   sandbox::UploadLimits limits;
+  std::vector<std::string> student;
+  for (const std::string& path : files) student.push_back(fs::path(path).filename().string());
+  std::vector<sandbox::StagedName> names;
+  if (std::string why = sandbox::assign_staged_names(student, limits, &names); !why.empty())
+    throw InputError(why);
   std::vector<sandbox::UploadedFile> uploads;
-  for (const std::string& path : files) {
-    std::string name = fs::path(path).filename().string();
-    std::string why = sandbox::check_upload_name(name, limits);
-    if (!why.empty()) throw InputError(path + ": " + why);
-    uploads.push_back({name, read_file(path, limits.max_file_bytes)});
+  for (size_t i = 0; i < files.size(); ++i) {
+    const sandbox::StagedName& n = names[i];
+    uploads.push_back({n.staged, read_upload(files[i], limits.max_file_bytes),
+                       n.staged == n.student ? "" : n.student});
   }
   if (std::string why = sandbox::check_uploads(uploads, limits); !why.empty())
     throw InputError(why);
 
   Staged st;
   st.work = work.empty() ? make_work_dir() : work;
+  st.file_names = sandbox::staged_names(uploads);
   for (const auto& u : uploads) {
     st.names.push_back(u.name);
     if (build::is_source(u.name)) st.sources.push_back(u.name);
@@ -111,15 +139,25 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
     st.main_name = st.sources.front();
   }
   // Sources and headers are written as the compiler will see them, include spellings fixed.
-  build::IncludeResolver resolver = build::make_resolver(st.names, {include_dir});
+  // A renamed header is included by the student's spelling: the line names its staged name.
+  std::map<std::string, std::string> renamed;
+  for (const auto& n : st.file_names)
+    if (n.staged != n.student) renamed[n.student] = n.staged;
+  build::IncludeResolver resolver = build::make_resolver(st.names, {include_dir}, renamed);
   for (auto& u : uploads) {
     if (!is_text_code(u.name)) continue;
-    if (st.tcc_unsuitable.empty()) st.tcc_unsuitable = build::tcc_unsuitable(u.name, u.data);
+    if (st.tcc_unsuitable.empty())
+      st.tcc_unsuitable = st.for_student(build::tcc_unsuitable(u.name, u.data));
     std::vector<build::IncludeFix> fixes;
     std::string text = build::fix_includes(u.data, resolver, &fixes);
-    for (const auto& f : fixes)
-      st.include_fixes.push_back(
-          {{"file", u.name}, {"line", f.line}, {"written", f.written}, {"used", f.resolved}});
+    for (const auto& f : fixes) {
+      const std::string& used = st.student_name(f.resolved);
+      if (used == f.written) continue;  // only our renaming: the student's spelling was right
+      st.include_fixes.push_back({{"file", st.student_name(u.name)},
+                                  {"line", f.line},
+                                  {"written", f.written},
+                                  {"used", used}});
+    }
     if (!fixes.empty()) u.data = std::move(text);
   }
   const std::string src = st.work + "/src";

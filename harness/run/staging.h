@@ -1,10 +1,18 @@
 // The submission, copied into a fresh work folder that the steps see as /box: validated names,
 // bounded sizes, #include spellings fixed in sources and headers (harness/build/includes.h).
+//
+// Files are staged under safe names (sandbox/upload.h): `lab 2 pătrat.c` is compiled as
+// lab_2_patrat.c. Everything a student reads names their own file: Staged::file_names pairs
+// the two, student_name() and for_student() turn staged names back (diagnostics of tcc and
+// gcc, run.json's program, files and include_fixes), and later stages (the grader, the
+// service) take the pairs from run.json's `file_names` (docs/run-json.md).
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "sandbox/upload.h"
 
 namespace glgrade::run {
 
@@ -14,8 +22,17 @@ struct Staged {
   std::vector<std::string> sources;  // the C/C++ files among them
   std::string main_name;             // the first source, or the scene for VRML
   bool vrml = false;
-  std::string tcc_unsuitable;        // build::tcc_unsuitable of the first code file it names
+  std::string tcc_unsuitable;  // build::tcc_unsuitable of the first code file it names
   nlohmann::json include_fixes = nlohmann::json::array();
+  std::vector<sandbox::StagedName> file_names;  // every file: the student's name, the staged one
+
+  // The student's name of a staged name (itself when it was not renamed).
+  const std::string& student_name(const std::string& staged) const;
+  // `text` (compiler diagnostics, messages) with every staged name that differs from the
+  // student's replaced by the student's name, where it stands as a whole name.
+  std::string for_student(std::string text) const;
+  // file_names as run.json has them: [{"student": ..., "staged": ...}].
+  nlohmann::json file_names_json() const;
 
   Staged() = default;
   Staged(Staged&&) noexcept;

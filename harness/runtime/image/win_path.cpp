@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "common/file_names.h"
+#include "common/read_file.h"
 #include "cp1250.h"
 
 namespace glgrade::image {
@@ -104,12 +106,19 @@ bool ResolveComponents(const std::string& start, const std::vector<std::string>&
       return false;
     }
     const auto want = FoldedName(part);
-    std::vector<std::string> matches;
+    // The host stages a student's `textură.bmp` as textura.bmp (common/file_names.h): the
+    // spelling the program uses finds it under that name when no name matches as it is.
+    const auto want_staged = FoldedName(glgrade::safe_file_name(part));
+    std::vector<std::string> matches, staged;
     while (const dirent* e = readdir(dir)) {
       const std::string name = e->d_name;
-      if (name != "." && name != ".." && FoldedName(name) == want) matches.push_back(name);
+      if (name == "." || name == "..") continue;
+      const auto folded = FoldedName(name);
+      if (folded == want) matches.push_back(name);
+      if (folded == want_staged) staged.push_back(name);
     }
     closedir(dir);
+    if (matches.empty()) matches = staged;
     if (matches.empty() || want.empty()) {
       *why = "no file or folder named '" + part + "' (in any letter case) in '" + base + "'";
       return false;
@@ -203,34 +212,14 @@ bool ResolveProgramPath(const std::string& path, std::string* resolved, std::str
 
 bool ReadWholeFile(const std::string& path, size_t max_bytes, std::vector<uint8_t>* out,
                    std::string* why) {
-  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    *why = "cannot open '" + path + "': " + std::strerror(errno);
+  try {
+    const std::string data = glgrade::read_file(path, max_bytes);
+    out->assign(data.begin(), data.end());
+    return true;
+  } catch (const glgrade::FileError& e) {
+    *why = e.what();
     return false;
   }
-  struct stat st;
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    *why = "'" + path + "' is not a regular file";
-    close(fd);
-    return false;
-  }
-  if (static_cast<uint64_t>(st.st_size) > max_bytes) {
-    *why = "'" + path + "' is " + std::to_string(st.st_size) + " bytes, more than the " +
-           std::to_string(max_bytes) + " an image may have";
-    close(fd);
-    return false;
-  }
-  out->resize(static_cast<size_t>(st.st_size));
-  size_t got = 0;
-  while (got < out->size()) {
-    const ssize_t n = read(fd, out->data() + got, out->size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    got += static_cast<size_t>(n);
-  }
-  close(fd);
-  out->resize(got);  // a file that shrank while we read it is judged on what we got
-  return true;
 }
 
 }  // namespace glgrade::image
