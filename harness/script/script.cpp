@@ -276,6 +276,7 @@ Script parse(const json& j) {
   int i = 0;
   std::unordered_set<std::string> names;
   EventCount count;
+  size_t resizes = 0;
   for (const json& step : j["steps"]) {
     std::string where = "step " + std::to_string(++i);
     s.steps.push_back(parse_step(step, where));
@@ -287,6 +288,8 @@ Script parse(const json& j) {
         fail(where + " (capture)",
              "a script has at most " + std::to_string(kMaxCaptures) + " captures");
     }
+    if (std::holds_alternative<Resize>(s.steps.back()) && ++resizes > kMaxResizes)
+      fail(where, "a script resizes the window at most " + std::to_string(kMaxResizes) + " times");
     count.add(s.steps.back());
     if (count.total(s.idle_tick_ms) > kMaxEvents)
       fail(where, "the script asks for more than " + std::to_string(static_cast<long>(kMaxEvents)) +

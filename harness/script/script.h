@@ -57,8 +57,11 @@ inline constexpr size_t kMaxScriptBytes = 1 << 20;  // the whole text
 inline constexpr size_t kMaxStringBytes = 1024;     // any string in it
 inline constexpr size_t kMaxCaptureNameBytes = 64;  // NAME.png must fit any file system
 inline constexpr size_t kMaxSteps = 10000;
-inline constexpr size_t kMaxCaptures = 256;   // = run::ResultLimits::max_frames
-inline constexpr double kMaxEvents = 100000;  // events(): what the program is asked to handle
+inline constexpr size_t kMaxCaptures = 256;  // = run::ResultLimits::max_frames
+inline constexpr double kMaxEvents = 20000;  // events(): what the program is asked to handle
+// Each resize costs the runner about 1 MiB that it keeps (a new framebuffer): a few hundred
+// would end in memory_limit, blamed on the student. Labs resize once or twice.
+inline constexpr size_t kMaxResizes = 64;
 
 // Throws std::invalid_argument with a message naming the step ("step 3 (key): unknown key
 // \"LEFTT\"...").

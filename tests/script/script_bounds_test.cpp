@@ -121,6 +121,12 @@ TEST(ScriptBounds, EventsHaveOneBudgetAcrossSteps) {
   EXPECT_NE(e.find(std::to_string(static_cast<long>(kMaxEvents))), std::string::npos) << e;
 }
 
+TEST(ScriptBounds, ResizesHaveABound) {
+  EXPECT_EQ(error_of(steps_of(kMaxResizes, {{"resize", {300, 200}}}).dump()), "");
+  const std::string e = error_of(steps_of(kMaxResizes + 1, {{"resize", {300, 200}}}).dump());
+  EXPECT_NE(e.find("step " + std::to_string(kMaxResizes + 1)), std::string::npos) << e;
+}
+
 TEST(ScriptBounds, WaitsCostTheIdleCallsTheyMayCause) {
   // idle_tick_ms 10: kMaxEvents ticks are kMaxEvents * 10 ms of waiting.
   const double at = kMaxEvents * 10.0;
