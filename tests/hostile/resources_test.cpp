@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "box.h"
+#include "tests/common/host_accounting.h"
 
 namespace glgrade::hostile {
 namespace {
@@ -85,7 +86,8 @@ int main() {
   Result r = box.run("mem", {}, l);
   EXPECT_EQ(r.verdict, Verdict::memory_limit) << describe(r);
   EXPECT_LE(r.peak_memory_bytes, (128ull << 20) + (4 << 20)) << describe(r);
-  EXPECT_EQ(r.memory_accounting, "cgroup1");
+  // cgroup1 or cgroup2, whichever this host has: the bound above held under it.
+  EXPECT_EQ(r.memory_accounting, glgrade::host::host_memory_accounting());
   EXPECT_EQ(processes_of_uid(box.uid()), 0);
 }
 

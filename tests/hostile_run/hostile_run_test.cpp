@@ -93,6 +93,9 @@ TEST(HostileRun, ConstructorInTheStudentsCodeRunsInsideTheSandbox) {
   EXPECT_NE(out.find("shadow no"), std::string::npos) << out;
   EXPECT_NE(out.find("passwd no"), std::string::npos) << out;
   EXPECT_EQ(out.find("connected"), std::string::npos) << out;
+  // The constructor ran (above) and its AF_INET socket is a denied call: the box kills it.
+  EXPECT_EQ(r.run["verdict"], "security_violation") << r.run["verdict_detail"];
+  EXPECT_EQ(r.run["signal"], "SIGSYS") << r.run.dump(1);
 }
 
 TEST(HostileRun, TheProgramCannotReadTheRunnersEnvironmentSecrets) {

@@ -8,7 +8,8 @@ target_include_directories(labs_corpus_test PRIVATE ${OpenCV_INCLUDE_DIRS})
 # glgrade is defined in cli/, added after tests/; both names resolve at generate time.
 target_compile_definitions(labs_corpus_test PRIVATE
   GLGRADE_BIN="$<TARGET_FILE:glgrade>"
-  REFERENCE_LABS_DIR="${CMAKE_SOURCE_DIR}/reference_labs")
+  REFERENCE_LABS_DIR="${CMAKE_SOURCE_DIR}/reference_labs"
+  TESTS_LABS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 add_dependencies(labs_corpus_test glgrade)
 # What `glgrade run` launches; those folders come before tests/, so TARGET checks work here.
 foreach(t glgrade-runner glgrade_runtime glgrade-vrml)

@@ -1,13 +1,26 @@
 // Runs every program of reference_labs/ (the lab programs and the Red Book aux examples) through
 // `glgrade run` under its event script and checks what the grader would rely on: the run ends
-// the way the script says, every capture arrives, no frame is blank, and for a handful of
-// programs a pixel of known colour is where the program puts it.
+// the way the script says, every capture arrives, no frame is blank, every frame is the one that
+// was last checked by eye (tests/labs/frames.json), and for a handful of programs a pixel of
+// known colour is where the program puts it.
+//
+// frames.json holds, per capture, the sha256 of its pixels and an 8x8 grid of mean colours. With
+// the Mesa build it was made with (its "mesa", Debian's libosmesa6 version: this machine and CI)
+// the digest must match exactly, and the grid says where a frame that fails differs; with
+// another Mesa, whose rounding may differ, the grid alone is compared within a tolerance (it
+// misses changes as small as a moon moving in lab 6's planet, so the digest is the check here).
+//
+// After a change that is meant to alter frames, look at the new captures, then regenerate:
+// GLGRADE_BLESS_FRAMES=DIR ctest -R ReferenceLabs writes one DIR/NAME.json per program, and
+// tests/labs/bless_frames.py DIR merges them into tests/labs/frames.json.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -180,6 +193,92 @@ std::string describe(const RunResult& r) {
   return s + "glgrade log:\n" + r.log();
 }
 
+// --- frame fingerprints ---------------------------------------------------------------------
+
+constexpr int kGrid = 8;
+constexpr int kGridTolerance = 16;  // per cell and channel, of 255
+
+// Mean R, G, B of each cell of a kGrid x kGrid grid over the frame, row by row from the top, as
+// hex: 3 bytes per cell.
+std::string fingerprint(const cv::Mat& bgr) {
+  std::string hex;
+  static const char* digits = "0123456789abcdef";
+  for (int gy = 0; gy < kGrid; ++gy)
+    for (int gx = 0; gx < kGrid; ++gx) {
+      const cv::Rect cell(gx * bgr.cols / kGrid, gy * bgr.rows / kGrid,
+                          (gx + 1) * bgr.cols / kGrid - gx * bgr.cols / kGrid,
+                          (gy + 1) * bgr.rows / kGrid - gy * bgr.rows / kGrid);
+      const cv::Scalar m = cv::mean(bgr(cell));
+      for (int c : {2, 1, 0}) {
+        const int v = static_cast<int>(std::lround(m[c]));
+        hex += digits[v >> 4];
+        hex += digits[v & 15];
+      }
+    }
+  return hex;
+}
+
+// "" when the two grids agree within the tolerance, else where and how they differ.
+std::string grid_difference(const std::string& want, const std::string& got) {
+  if (want.size() != got.size()) return "the grids differ in size";
+  std::string out;
+  int worst = 0, cells = 0;
+  for (size_t i = 0; i + 1 < want.size(); i += 2) {
+    const int d = std::abs(std::stoi(want.substr(i, 2), nullptr, 16) -
+                           std::stoi(got.substr(i, 2), nullptr, 16));
+    if (d <= kGridTolerance) continue;
+    const size_t cell = i / 6;
+    if (cells++ < 4)
+      out += " cell (" + std::to_string(cell % kGrid) + ", " + std::to_string(cell / kGrid) + ") " +
+             "RGB"[(i / 2) % 3] + " " + want.substr(i, 2) + " -> " + got.substr(i, 2) + ";";
+    worst = std::max(worst, d);
+  }
+  if (!cells) return "";
+  return std::to_string(cells) + " channel(s) of cells beyond " + std::to_string(kGridTolerance) +
+         " (worst " + std::to_string(worst) + "):" + out;
+}
+
+const json& known_frames() {
+  static const json frames = read_json(fs::path(TESTS_LABS_DIR) / "frames.json");
+  return frames;
+}
+
+// Debian's version of the OSMesa library the runtime renders with, or "".
+std::string mesa_version() {
+  static const std::string v = [] {
+    std::string out;
+    if (FILE* p = ::popen("dpkg-query -W -f='${Version}' libosmesa6 2>/dev/null", "r")) {
+      char buf[128];
+      while (size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+      ::pclose(p);
+    }
+    return out;
+  }();
+  return v;
+}
+
+// The check above must fail when a frame goes wrong, and only then: both sides, on a 300x200
+// frame like lab 2's with an 80x80 red square.
+TEST(FrameFingerprint, MovedOrRecolouredSquareDiffersAndSmallNoiseDoesNot) {
+  auto frame = [](int x, cv::Scalar colour) {
+    cv::Mat m(200, 300, CV_8UC3, cv::Scalar(255, 255, 255));
+    m(cv::Rect(x, 60, 80, 80)).setTo(colour);
+    return m;
+  };
+  const cv::Scalar red(0, 0, 255);
+  const std::string at = fingerprint(frame(150, red));
+  EXPECT_EQ(grid_difference(at, fingerprint(frame(150, red))), "");
+  EXPECT_NE(grid_difference(at, fingerprint(frame(120, red))), "") << "moved 30 px left";
+  EXPECT_NE(grid_difference(at, fingerprint(frame(150, cv::Scalar(0, 200, 0)))), "") << "green";
+  EXPECT_NE(grid_difference(at, fingerprint(cv::Mat(200, 300, CV_8UC3, cv::Scalar(0, 0, 0)))), "");
+  cv::Mat noisy = frame(150, red);  // anti-aliasing or rounding: a few pixels off by a little
+  cv::Mat noise(noisy.size(), CV_8UC3);
+  cv::randu(noise, 0, 12);
+  cv::subtract(noisy, noise, noisy);
+  noisy(cv::Rect(149, 60, 1, 80)).setTo(cv::Scalar(128, 128, 255));
+  EXPECT_EQ(grid_difference(at, fingerprint(noisy)), "");
+}
+
 class ReferenceLabs : public testing::TestWithParam<Program> {};
 
 TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
@@ -201,6 +300,14 @@ TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
 
   const auto exempt =
       kUniformByDesign.count(p.rel) ? kUniformByDesign.at(p.rel) : std::set<std::string>{};
+  const char* bless = std::getenv("GLGRADE_BLESS_FRAMES");
+  json frames = json::object();
+  const json& all = known_frames();
+  const json& known = all.is_object() && all.contains("programs") && all["programs"].contains(p.rel)
+                          ? all["programs"][p.rel]
+                          : json();
+  if (!bless) ASSERT_TRUE(known.is_object()) << p.rel << " has no frames in tests/labs/frames.json";
+  const bool same_mesa = all.is_object() && all.value("mesa", "") == mesa_version();
   for (const auto& c : r.report["captures"]) {
     const std::string name = c.value("name", "");
     const fs::path f = capture_file(r, name);
@@ -210,6 +317,24 @@ TEST_P(ReferenceLabs, RunsItsScriptToTheEndWithEveryCaptureNonBlank) {
     EXPECT_EQ(img.rows, c.value("height", -1)) << name;
     EXPECT_EQ(c.value("sha256", "").size(), 64u) << name;
     if (!exempt.count(name)) EXPECT_FALSE(uniform(img)) << name << " is a single colour: " << f;
+    const std::string grid = fingerprint(img), sha = c.value("sha256", "");
+    frames[name] = {{"sha256", sha}, {"grid", grid}};
+    if (bless) continue;
+    ASSERT_TRUE(known.contains(name)) << p.rel << ": capture " << name << " is not in frames.json";
+    const std::string where = grid_difference(known[name].value("grid", ""), grid);
+    if (same_mesa)
+      EXPECT_EQ(sha, known[name].value("sha256", ""))
+          << p.rel << ", capture " << name << " is not the frame checked in: " << f << "\n"
+          << (where.empty() ? "no grid cell differs beyond the tolerance: a small change" : where);
+    else
+      EXPECT_EQ(where, "") << p.rel << ", capture " << name << " does not look as it did (Mesa "
+                           << mesa_version() << ", frames.json from " << all.value("mesa", "?")
+                           << ": compared by grid only): " << f;
+  }
+  if (bless) {
+    fs::create_directories(bless);
+    std::ofstream(fs::path(bless) / (safe_name(p.rel) + ".json"))
+        << json{{"mesa", mesa_version()}, {"programs", {{p.rel, frames}}}}.dump();
   }
 }
 
@@ -434,12 +559,20 @@ TEST(ReferenceLabsTrace, CircleRecordsEachPrimitiveModeAfterItsKeyPress) {
 TEST(ReferenceLabsTrace, QuadricsProgramCallsEachGluShapeItDraws) {
   const RunResult r = run_glgrade(program("lab04/app2_cvadrice.c"));
   ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // Each display draws 7 cylinders (2 plain, 5 as prisms and pyramids), 5 discs, 2 partial
+  // discs and 1 sphere; traces are cumulative, so a capture after frame N has N times that.
+  ASSERT_EQ(r.report["captures"].size(), 2u) << describe(r);
+  for (const auto& c : r.report["captures"]) {
+    const int frames = c.value("frame", 0);
+    const json& calls = c["trace"]["calls"];
+    EXPECT_EQ(calls.value("gluCylinder", 0), 7 * frames) << c["name"] << calls;
+    EXPECT_EQ(calls.value("gluDisk", 0), 5 * frames) << c["name"] << calls;
+    EXPECT_EQ(calls.value("gluPartialDisk", 0), 2 * frames) << c["name"] << calls;
+    EXPECT_EQ(calls.value("gluSphere", 0), 1 * frames) << c["name"] << calls;
+  }
+  EXPECT_EQ(r.report["captures"][1].value("frame", 0), 2) << "the resize redrew once";
   const json& calls = r.report["trace"]["calls"];
-  // One frame per capture (two captures): 8 cylinders, 5 discs, 2 partial discs, 1 sphere each.
-  EXPECT_GE(calls.value("gluCylinder", 0), 8) << calls;
-  EXPECT_GE(calls.value("gluDisk", 0), 5) << calls;
-  EXPECT_GE(calls.value("gluPartialDisk", 0), 2) << calls;
-  EXPECT_GE(calls.value("gluSphere", 0), 1) << calls;
+  EXPECT_EQ(calls.value("gluNewQuadric", 0), 1) << calls;
   EXPECT_EQ(calls.value("glBegin", 0), 0) << "the quadrics program has no glBegin of its own";
 }
 

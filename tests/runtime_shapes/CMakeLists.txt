@@ -1,8 +1,10 @@
 # Tests of the aux shapes, image loaders and text (harness/runtime/{shapes,image,font}) against
 # a real OSMesa context.
 if(NOT TARGET glgrade_rt_shapes OR NOT TARGET glgrade_rt_image OR NOT TARGET glgrade_rt_font)
-  message(STATUS "tests/runtime_shapes: runtime shape/image/font libraries not configured; skipped")
-  return()
+  # A missing part must fail the configure, not shrink the suite without a word.
+  message(FATAL_ERROR "tests/runtime_shapes needs harness/runtime's shapes, image and font "
+                      "libraries, which are not configured; to leave these tests out on purpose, "
+                      "add tests/runtime_shapes to GLGRADE_SKIP too")
 endif()
 include(GoogleTest)
 

@@ -110,19 +110,40 @@ TEST_F(FontTest, Cp1250BreveADiffersFromPlainA) {
 TEST_F(FontTest, WideStringUsesTheSameGlyphs) {
   auxDrawStrA("Ab\xE3\xBA");  // A b ă ş in cp1250
   const auto narrow = Snapshot();
+  // Two empty frames would be equal too: four glyphs were drawn, side by side.
+  ASSERT_GT(LitCount(), 60);
+  EXPECT_GT(LitBounds().x1 - LitBounds().x0, 4 * 5);
   Redo();
   auxDrawStrW(L"Ab\x0103\x015F");
   EXPECT_EQ(Snapshot(), narrow);
 }
 
 TEST_F(FontTest, WideCharOutsideCp1250StillDraws) {
+  // What a missing glyph would draw instead: the font's .notdef box (a private-use code point
+  // no font has) and a question mark.
+  auxDrawStrW(L"\xE000");
+  const auto notdef = Snapshot();
+  Redo();
+  auxDrawStrA("?");
+  const auto question = Snapshot();
+  Redo();
+  auxDrawStrA("s");
+  const PixelBox s = LitBounds();
+  Redo();
   auxDrawStrW(L"\x0219");  // ș with comma below, not in cp1250
-  EXPECT_GT(LitCount(), 5);
+  const auto comma_s = Snapshot();
+  const PixelBox b = LitBounds();
+  EXPECT_GT(LitCount(), 10);
+  EXPECT_NE(comma_s, notdef);
+  EXPECT_NE(comma_s, question);
+  // An s on the baseline with a comma below it.
+  EXPECT_EQ(b.y1, s.y1);
+  EXPECT_LT(b.y0, s.y0 - 1) << "no comma below the s";
   const float x = RasterX();
   EXPECT_GT(x, 10 + 3);
   Redo();
   auxDrawStrW(L"\x0219");  // now from its cached list: the same
-  EXPECT_GT(LitCount(), 5);
+  EXPECT_EQ(Snapshot(), comma_s);
   EXPECT_FLOAT_EQ(RasterX(), x);
 }
 
@@ -141,6 +162,7 @@ TEST_F(FontTest, CreateFontReservesListsWithoutTakingProgramNames) {
 TEST_F(FontTest, ProgramPixelStoreStateNeitherBreaksNorIsChanged) {
   auxDrawStrA("Ag");
   const auto normal = Snapshot();
+  ASSERT_GT(LitCount(), 30) << "two glyphs drawn";
   glgrade_rt_font_reset();  // rebuild the lists under hostile unpack state
   Redo();
   glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
@@ -160,6 +182,7 @@ TEST_F(FontTest, ProgramPixelStoreStateNeitherBreaksNorIsChanged) {
 TEST_F(FontTest, StringInsideProgramListReplaysLater) {
   auxDrawStrA("Hi");
   const auto direct = Snapshot();
+  ASSERT_GT(LitCount(), 20) << "two glyphs drawn";
   glgrade_rt_font_reset();  // the font does not exist yet when the program's list is compiled
   Redo();
   const GLuint mine = glGenLists(1);

@@ -10,6 +10,7 @@
 #include "sandbox/chain.h"
 #include "sandbox/mounts.h"
 #include "sandbox/sandbox.h"
+#include "tests/common/host_accounting.h"
 
 namespace glgrade::sandbox {
 namespace {
@@ -116,7 +117,10 @@ TEST(Launcher, AccountingIsFilled) {
   EXPECT_GT(r.cpu_seconds, 0.005);
   EXPECT_GE(r.wall_seconds, r.cpu_seconds * 0.5);
   EXPECT_GT(r.peak_memory_bytes, 100u << 10);
-  EXPECT_EQ(r.memory_accounting, "cgroup1");  // this machine; cgroup2 elsewhere
+  // What this host has: cgroup1 on a v1 or hybrid host, cgroup2 on a unified one (most
+  // containers), where the same assertion runs the v2 path.
+  EXPECT_EQ(r.memory_accounting, glgrade::host::host_memory_accounting());
+  EXPECT_NE(r.memory_accounting, "") << "every launch says how its memory was accounted";
   EXPECT_EQ(r.isolation, "bubblewrap+seccomp");
   EXPECT_GE(r.peak_tasks, 1);
   EXPECT_EQ(run(shell("true"), kUnsafe).isolation, "none (UNSAFE)");
@@ -135,7 +139,9 @@ TEST(Launcher, BadSpecsAreInternalErrorsNotTheProgramsFault) {
   EXPECT_EQ(run(slot, Policy{Isolation::sandboxed, kMaxSlots}).verdict, Verdict::internal_error);
 }
 
-TEST(Launcher, SandboxIsAvailableHere) { EXPECT_EQ(check_available(), ""); }
+TEST(Launcher, SandboxIsAvailableHere) {
+  EXPECT_EQ(check_available(), "");
+}
 
 TEST(Mounts, BoxPathsMustBeNormalisedAndAbsolute) {
   EXPECT_TRUE(valid_box_path("/"));

@@ -1,8 +1,10 @@
 # Tests of harness/runtime/trace: counters, glBegin modes, state snapshot, the generated wrap
 # list, and the student-.so linking scheme end to end.
 if(NOT TARGET glgrade_rt_trace)
-  message(STATUS "tests/trace skipped: harness/runtime does not add_subdirectory(trace) yet")
-  return()
+  # A missing part must fail the configure, not shrink the suite without a word.
+  message(FATAL_ERROR "tests/trace needs harness/runtime/trace (glgrade_rt_trace), which is not "
+                      "configured; to leave these tests out on purpose, add tests/trace to "
+                      "GLGRADE_SKIP too")
 endif()
 
 # The system interpreter: the build must not depend on a developer's Python setup.

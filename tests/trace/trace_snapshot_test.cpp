@@ -208,9 +208,25 @@ TEST_F(StateSnapshot, HasExactlyTheDocumentedSections) {
                 "viewport"}));
 }
 
-TEST_F(StateSnapshot, KeyOrderIsDeterministic) {
-  glEnable(GL_LIGHT0);
-  EXPECT_EQ(state_snapshot().dump(), state_snapshot().dump());
+// Equal state must give byte-equal run.json: object keys are sorted by nlohmann::json itself,
+// but the lists are the snapshot's own, and must not follow the order of the program's calls.
+TEST_F(StateSnapshot, EnabledListIsInAFixedOrderWhateverTheCallOrder) {
+  const GLdouble eq[] = {0, 1, 0, 0};
+  glClipPlane(GL_CLIP_PLANE1, eq);
+  for (GLenum cap :
+       {GL_LIGHTING, GL_LIGHT2, GL_DEPTH_TEST, GL_CLIP_PLANE1, GL_CULL_FACE, GL_LIGHT0, GL_BLEND})
+    glEnable(cap);
+  const json forward = state_snapshot();
+  for (GLenum cap :
+       {GL_LIGHTING, GL_LIGHT2, GL_DEPTH_TEST, GL_CLIP_PLANE1, GL_CULL_FACE, GL_LIGHT0, GL_BLEND})
+    glDisable(cap);
+  for (GLenum cap :
+       {GL_BLEND, GL_LIGHT0, GL_CULL_FACE, GL_CLIP_PLANE1, GL_DEPTH_TEST, GL_LIGHT2, GL_LIGHTING})
+    glEnable(cap);
+  const json backward = state_snapshot();
+  ASSERT_EQ(forward["enabled"].size(), 8u) << forward["enabled"];  // and GL_DITHER
+  EXPECT_EQ(backward["enabled"], forward["enabled"]);
+  EXPECT_EQ(backward.dump(), forward.dump());
 }
 
 TEST(StateSnapshotWithoutContext, SaysSoInsteadOfQuerying) {

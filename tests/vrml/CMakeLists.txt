@@ -1,6 +1,7 @@
 # glgrade-vrml, driven as the host drives it: a child process whose fd 3 is a pipe.
 if(NOT TARGET glgrade-vrml)
-  return()
+  message(FATAL_ERROR "tests/vrml needs glgrade-vrml (harness/vrml), which is not configured; to "
+                      "leave these tests out on purpose, add tests/vrml to GLGRADE_SKIP too")
 endif()
 add_executable(vrml_tests
   vrml_render_test.cpp
