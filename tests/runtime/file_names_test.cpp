@@ -57,20 +57,7 @@ TEST(StudentFileNames, CommaAndCedillaFormsAndUpperCaseExtensionsAreAccepted) {
 
 // A renamed header is included by the student's spelling; a renamed texture is opened by it.
 TEST(StudentFileNames, HeaderAndTextureWithDiacriticsAreFoundByTheStudentsSpelling) {
-  // A 1x1 24-bit BMP, one red texel.
-  std::string bmp = {'B', 'M'};
-  auto u32 = [&](uint32_t v) {
-    for (int i = 0; i < 4; ++i) bmp += static_cast<char>(v >> (8 * i));
-  };
-  auto u16 = [&](uint16_t v) {
-    bmp += static_cast<char>(v);
-    bmp += static_cast<char>(v >> 8);
-  };
-  for (uint32_t v : {58u, 0u, 54u, 40u, 1u, 1u}) u32(v);
-  u16(1);
-  u16(24);
-  for (uint32_t v : {0u, 4u, 0u, 0u, 0u, 0u}) u32(v);
-  bmp += std::string("\x00\x00\xff\x00", 4);
+  const std::string bmp = bmp24(1, 1, std::string("\x00\x00\xff\x00", 4));  // one red texel
   Program p;
   p.files["funcții comune.h"] = "#define TEXTURA \"textură roșie.bmp\"\n";
   p.files["textură roșie.bmp"] = bmp;

@@ -42,6 +42,24 @@ long Png::count(std::array<int, 3> c, int tol) const {
   return n;
 }
 
+std::string bmp24(int w, int h, const std::string& rows) {
+  std::string bmp = {'B', 'M'};
+  auto u32 = [&](uint32_t v) {
+    for (int i = 0; i < 4; ++i) bmp += static_cast<char>(v >> (8 * i));
+  };
+  auto u16 = [&](uint16_t v) {
+    bmp += static_cast<char>(v);
+    bmp += static_cast<char>(v >> 8);
+  };
+  const auto size = static_cast<uint32_t>(rows.size());
+  for (uint32_t v : {54 + size, 0u, 54u, 40u, static_cast<uint32_t>(w), static_cast<uint32_t>(h)})
+    u32(v);
+  u16(1);
+  u16(24);
+  for (uint32_t v : {0u, size, 0u, 0u, 0u, 0u}) u32(v);
+  return bmp + rows;
+}
+
 RunOut run(const Program& p) {
   char tmpl[] = "/tmp/glgrade-test-XXXXXX";
   std::string dir = ::mkdtemp(tmpl);

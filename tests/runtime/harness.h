@@ -38,6 +38,10 @@ struct Program {
 
 RunOut run(const Program& p);
 
+// A 24-bit BMP file of w x h texels: `rows` are the file's rows as stored, bottom row first,
+// each padded to 4 bytes, B G R per texel.
+std::string bmp24(int w, int h, const std::string& rows);
+
 // The patrat.c skeleton of lab 2 with a body to fill in.
 std::string aux_program(const std::string& globals, const std::string& display,
                         const std::string& main_setup, const char* mode = "AUX_SINGLE | AUX_RGB");

@@ -136,30 +136,8 @@ TEST(SubmissionTest, CallingAFunctionThatDoesNotExistIsALinkErrorNamingIt) {
 
 TEST(SubmissionTest, TextureFileIsReadRelativeToTheSubmissionWithAWindowsPath) {
   // A 2x2 24-bit BMP: bottom row blue, green; top row red, white.
-  std::string bmp = {'B', 'M'};
-  auto u32 = [&](uint32_t v) {
-    for (int i = 0; i < 4; ++i) bmp += static_cast<char>(v >> (8 * i));
-  };
-  auto u16 = [&](uint16_t v) {
-    bmp += static_cast<char>(v);
-    bmp += static_cast<char>(v >> 8);
-  };
-  u32(54 + 16);
-  u32(0);
-  u32(54);
-  u32(40);
-  u32(2);
-  u32(2);
-  u16(1);
-  u16(24);
-  u32(0);
-  u32(16);
-  u32(0);
-  u32(0);
-  u32(0);
-  u32(0);
   const unsigned char px[16] = {255, 0, 0, 0, 255, 0, 0, 0, 0, 0, 255, 255, 255, 255, 0, 0};
-  bmp.append(reinterpret_cast<const char*>(px), 16);
+  const std::string bmp = bmp24(2, 2, std::string(reinterpret_cast<const char*>(px), 16));
   Program p;
   p.files["covor.bmp"] = bmp;
   p.files["tex.c"] = body(
