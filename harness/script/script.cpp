@@ -296,6 +296,11 @@ Script parse(const json& j) {
                       " events (key presses, mouse events, idle calls, idle ticks waited; "
                       "docs/script.md)");
   }
+  // The runner reads the normalised copy under the same bound: it must fit too, or the run
+  // would end as the grader's fault after the host accepted the script.
+  if (const size_t n = to_json(s).dump().size(); n > kMaxScriptBytes)
+    fail("script", "its normalised form is larger than " + std::to_string(kMaxScriptBytes) +
+                       " bytes (" + std::to_string(n) + ")");
   return s;
 }
 

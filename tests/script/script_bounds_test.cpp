@@ -85,6 +85,19 @@ TEST(ScriptBounds, WholeScriptHasABoundInBytes) {
   EXPECT_NE(e.find("larger than"), std::string::npos) << e;
 }
 
+// What the host accepts, the runner (which reads the normalised copy under the same bound)
+// accepts too: the largest steps, as many as allowed, still fit once normalised.
+TEST(ScriptBounds, TheNormalisedFormOfAnAcceptedScriptIsWithinTheBound) {
+  const json drag = {
+      {"drag",
+       {{"button", "middle"}, {"from", {-4096, -4096}}, {"to", {-4096, -4096}}, {"steps", 1}}}};
+  const json s = steps_of(kMaxEvents / 3, drag);  // 3 events each
+  ASSERT_EQ(error_of(s.dump()), "");
+  const std::string normalised = to_json(parse_text(s.dump())).dump();
+  EXPECT_LE(normalised.size(), kMaxScriptBytes);
+  EXPECT_EQ(error_of(normalised), "");
+}
+
 TEST(ScriptBounds, StepCountHasABound) {
   EXPECT_EQ(error_of(steps_of(kMaxSteps, {{"mouse", "down"}, {"x", 1}, {"y", 1}}).dump()), "");
   const std::string e =
