@@ -1,4 +1,6 @@
 // Hostile uploads: names and archives that try to write outside the submission directory.
+#include "sandbox/upload.h"
+
 #include <archive.h>
 #include <archive_entry.h>
 #include <fcntl.h>
@@ -7,8 +9,7 @@
 #include <unistd.h>
 
 #include <filesystem>
-
-#include "sandbox/upload.h"
+#include <map>
 
 namespace glgrade::hostile {
 namespace {
@@ -25,8 +26,10 @@ struct Entry {
 // Builds an archive in memory with libarchive ("zip" or "tar").
 std::string make_archive(const std::string& format, const std::vector<Entry>& entries) {
   archive* a = archive_write_new();
-  if (format == "zip") archive_write_set_format_zip(a);
-  else archive_write_set_format_pax_restricted(a);
+  if (format == "zip")
+    archive_write_set_format_zip(a);
+  else
+    archive_write_set_format_pax_restricted(a);
   std::vector<char> buf(1 << 20);
   size_t used = 0;
   archive_write_open_memory(a, buf.data(), buf.size(), &used);
@@ -78,8 +81,7 @@ class ZipSlip : public testing::TestWithParam<std::tuple<const char*, const char
 
 TEST_P(ZipSlip, ArchiveEntryIsRefusedAndNothingWritten) {
   auto [format, name] = GetParam();
-  std::string archive =
-      make_archive(format, {{"main.cpp", "int main(){}"}, {name, "pwned"}});
+  std::string archive = make_archive(format, {{"main.cpp", "int main(){}"}, {name, "pwned"}});
   std::vector<UploadedFile> files;
   std::string err = sandbox::extract_archive(archive, {}, &files);
   EXPECT_FALSE(err.empty()) << name;
@@ -92,14 +94,41 @@ INSTANTIATE_TEST_SUITE_P(Hostile, ZipSlip,
                          testing::Combine(testing::Values("zip", "tar"),
                                           testing::Values("../evil.cpp", "sub/../../evil.cpp",
                                                           "/tmp/evil.cpp", "..", "./x/../../e",
-                                                          "a\\..\\..\\evil", ".bashrc",
-                                                          "-fplugin=evil.so", "x y.cpp")));
+                                                          "a\\..\\..\\evil", ".bashrc")));
+
+// Names that are only odd (an option for gcc, a space, a student's diacritics) are the
+// student's own: kept as their names, but written under safe ones, inside the destination.
+TEST(Hostile, ArchiveEntryNamedLikeAnOptionIsStagedUnderASafeName) {
+  for (const char* format : {"zip", "tar"}) {
+    std::string archive = make_archive(format, {{"main.cpp", "int main(){}"},
+                                                {"-fplugin=evil.so", "x"},
+                                                {"x y.cpp", "y"},
+                                                {"temă/lab 2 pătrat.c", "z"}});
+    std::vector<UploadedFile> files;
+    ASSERT_EQ(sandbox::extract_archive(archive, {}, &files), "") << format;
+    ASSERT_EQ(files.size(), 4u);
+    std::map<std::string, std::string> staged;
+    for (const UploadedFile& f : files) {
+      EXPECT_EQ(sandbox::check_upload_name(f.name), "") << f.name;
+      staged[f.student_name.empty() ? f.name : f.student_name] = f.name;
+    }
+    EXPECT_EQ(staged["main.cpp"], "main.cpp");
+    EXPECT_EQ(staged["-fplugin=evil.so"], "_fplugin_evil.so");
+    EXPECT_EQ(staged["x y.cpp"], "x_y.cpp");
+    EXPECT_EQ(staged["temă/lab 2 pătrat.c"], "tema/lab_2_patrat.c");
+    Dest d;
+    ASSERT_EQ(sandbox::write_uploads(d.fd(), files), "");
+    EXPECT_EQ(d.entries_outside(), 0u);
+    struct stat st;
+    EXPECT_EQ(::fstatat(d.fd(), "_fplugin_evil.so", &st, AT_SYMLINK_NOFOLLOW), 0);
+  }
+}
 
 TEST(Hostile, ArchiveSymlinkEntryIsRefused) {
   for (const char* format : {"zip", "tar"}) {
     // The classic two-step: a link to outside, then a file written through it.
-    std::string archive = make_archive(
-        format, {{"out", "", AE_IFLNK, ".."}, {"out/evil.cpp", "pwned"}});
+    std::string archive =
+        make_archive(format, {{"out", "", AE_IFLNK, ".."}, {"out/evil.cpp", "pwned"}});
     std::vector<UploadedFile> files;
     EXPECT_FALSE(sandbox::extract_archive(archive, {}, &files).empty()) << format;
   }
@@ -139,7 +168,8 @@ TEST(Hostile, PlainUploadNamesWithDotDotAreRefused) {
 TEST(Hostile, OrdinaryArchiveIsUnpacked) {
   for (const char* format : {"zip", "tar"}) {
     std::string archive = make_archive(
-        format, {{"lab3/", "", AE_IFDIR}, {"lab3/main.cpp", "int main(){}"}, {"lab3/util.h", "//"}});
+        format,
+        {{"lab3/", "", AE_IFDIR}, {"lab3/main.cpp", "int main(){}"}, {"lab3/util.h", "//"}});
     std::vector<UploadedFile> files;
     ASSERT_EQ(sandbox::extract_archive(archive, {}, &files), "") << format;
     ASSERT_EQ(files.size(), 2u);

@@ -9,8 +9,9 @@ namespace {
 
 using nlohmann::json;
 
+// An error both compilers report on its own line (tcc puts a syntax error on the next one).
 const char* kBrokenAtLine5 =
-    "#include \"glos.h\"\n#include <GL\\glaux.h>\n\nvoid f(void) {\n  int x = ;\n}\n"
+    "#include \"glos.h\"\n#include <GL\\glaux.h>\n\nvoid f(void) {\n  int x = nedeclarat;\n}\n"
     "void main(void) {}\n";
 
 std::string green_program(const std::string& before_main, const std::string& in_display = "") {
