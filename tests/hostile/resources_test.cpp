@@ -43,7 +43,9 @@ TEST(Hostile, InfiniteLoop) {
   Result r = box.run("loop", {}, l);
   EXPECT_EQ(r.verdict, Verdict::time_limit) << describe(r);
   EXPECT_NE(r.detail.find("CPU"), std::string::npos) << describe(r);
-  EXPECT_LT(r.wall_seconds, 4);
+  // Stopped at its CPU limit, not later: CPU time, which the machine's load does not stretch
+  // (a wall-time bound failed at 4.4 s on a loaded machine).
+  EXPECT_LT(r.cpu_seconds, 1.6) << describe(r);
   EXPECT_EQ(processes_of_uid(box.uid()), 0);
 }
 
