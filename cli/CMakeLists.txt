@@ -12,6 +12,11 @@ target_compile_definitions(glgrade PRIVATE
   GLGRADE_COMPARE_BIN="$<TARGET_FILE:glgrade-compare>"
   GLGRADE_GRADER_BIN="$<TARGET_FILE:glgrade-grader>")
 add_dependencies(glgrade glgrade-compare glgrade-grader glgrade_toolchain)
+# `glgrade serve|worker|admin` run glgrade-server (server/): HTTP, databases and the grader.
+if(TARGET glgrade-server)
+  target_compile_definitions(glgrade PRIVATE GLGRADE_SERVER_BIN="$<TARGET_FILE:glgrade-server>")
+  add_dependencies(glgrade glgrade-server)
+endif()
 if(TARGET glgrade-vrml)
   add_dependencies(glgrade glgrade-vrml)
 endif()

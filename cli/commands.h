@@ -5,4 +5,6 @@ int run_command(int argc, char** argv);
 int compare_command(int argc, char** argv);
 // grade, check, bless, assignments: glgrade-grader (cli/grade_commands.cpp) does them.
 int grader_command(int argc, char** argv);
+// serve, worker, admin: glgrade-server (server/main.cpp) does them.
+int server_command(int argc, char** argv);
 }  // namespace glgrade::cli

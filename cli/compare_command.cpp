@@ -34,4 +34,13 @@ int grader_command(int argc, char** argv) {
   return exec_helper("GLGRADE_GRADER_BIN", GLGRADE_GRADER_BIN, "glgrade-grader", argc, argv, 0);
 }
 
+int server_command(int argc, char** argv) {
+#ifdef GLGRADE_SERVER_BIN
+  return exec_helper("GLGRADE_SERVER_BIN", GLGRADE_SERVER_BIN, "glgrade-server", argc, argv, 0);
+#else
+  std::fprintf(stderr, "glgrade %s: this build has no server (server/ was skipped)\n", argv[0]);
+  return 3;
+#endif
+}
+
 }  // namespace glgrade::cli

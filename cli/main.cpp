@@ -25,7 +25,13 @@ void usage(FILE* f) {
       "  glgrade check [ID...] [-j N]\n"
       "      check assignments: references, golden frames, variants (what CI runs)\n"
       "  glgrade bless ID...\n"
-      "      rewrite the golden frame hashes of assignments after looking at the frames\n",
+      "      rewrite the golden frame hashes of assignments after looking at the frames\n"
+      "  glgrade serve [--listen HOST:PORT] [--data DIR] [--db postgresql://...] [--config FILE]\n"
+      "      the grading service: HTTP API (docs/api.md), web pages, workers\n"
+      "  glgrade worker --db postgresql://... [--workers N]\n"
+      "      a grading worker of a service that shares its database\n"
+      "  glgrade admin create-user|set-password|revoke-tokens|list-users|add-member ...\n"
+      "      accounts, straight in the service's database\n",
       f);
 }
 }  // namespace
@@ -41,6 +47,8 @@ int main(int argc, char** argv) {
   if (cmd == "pool") return glgrade::cli::pool::pool_command(argc - 1, argv + 1);
   if (cmd == "grade" || cmd == "check" || cmd == "bless" || cmd == "assignments")
     return glgrade::cli::grader_command(argc - 1, argv + 1);
+  if (cmd == "serve" || cmd == "worker" || cmd == "admin")
+    return glgrade::cli::server_command(argc - 1, argv + 1);
   std::fprintf(stderr, "glgrade: unknown command \"%s\"\n", cmd.c_str());
   usage(stderr);
   return 2;
