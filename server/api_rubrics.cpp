@@ -72,7 +72,7 @@ void Api::install_rubrics(httplib::Server& s) {
              fail(422, std::string("rubric error: ") + e.what(), {{"problems", {e.what()}}});
            }
            grade::Environment env;
-           env.cache_dir = config_.data_dir + "/cache";
+           env.cache_dir = config_.cache();
            if (config_.no_sandbox) env.policy.isolation = sandbox::Isolation::unsafe_none;
            env.policy.slot = config_.slot_base + 7;  // beside the workers' slots
            const grade::CheckReport rep = grade::check_rubric(*r, env, tmp.path + "/check");

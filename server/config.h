@@ -13,6 +13,7 @@ struct Config {
   std::string host = "127.0.0.1";
   int port = 8080;
   std::string data_dir = "glgrade-data";  // SQLite database, work folders, reference cache
+  std::string cache_dir;                  // reference renders ("" = data_dir/cache)
   std::string db;           // "" = SQLite in data_dir; postgresql://... for several machines
   std::string rubrics_dir;  // the course's built-in rubrics ("" = the source tree's rubrics/)
   std::string web_dir;      // static pages ("" = the source tree's server/web/)
@@ -40,6 +41,8 @@ struct Config {
   std::string admin_user = "admin";            // made on first start when there is no account
   std::string admin_password;                  // "" = a random one, printed
   bool quiet = false;                          // no start-up banner (tests)
+
+  std::string cache() const { return cache_dir.empty() ? data_dir + "/cache" : cache_dir; }
 };
 
 }  // namespace glgrade::server

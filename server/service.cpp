@@ -126,7 +126,12 @@ void Service::start() {
     workers_ = std::make_unique<Workers>(config_, *store_, *catalog_, metrics_);
     workers_->start();
   }
-  if (!config_.serve_api) return;
+  if (!config_.serve_api) {
+    if (!config_.quiet)
+      std::fprintf(stderr, "glgrade worker: %d worker(s) taking jobs from %s\n", config_.workers,
+                   store_->db().name());
+    return;
+  }
   install_routes();
   if (config_.port == 0) {
     port_ = http_->bind_to_any_port(config_.host.c_str());

@@ -219,7 +219,7 @@ void Workers::grade_job(int index, const Job& job, void* pool_ptr) {
     env.policy.slot = config_.slot_base + index * run::RunnerPool::kSlots;
     if (config_.no_sandbox) env.policy.isolation = sandbox::Isolation::unsafe_none;
     env.pool = pool;
-    env.cache_dir = config_.data_dir + "/cache";
+    env.cache_dir = config_.cache();
     const std::string out = work + "/out";
     const grade::Graded g = grade::grade_submission(*rubric, paths, out, grade::Lang::ro, env,
                                                     [&](const std::string& stage) {

@@ -28,7 +28,10 @@ class QueueTest : public ::testing::TestWithParam<std::string> {
     std::error_code ec;
     std::filesystem::remove_all(dir_, ec);
   }
-  int64_t submit() { return store_->create_submission(user_, "sgc", "lab02/app1", false, "sha", {{"a.c", "int main;"}}); }
+  int64_t submit() {
+    return store_->create_submission(user_, "sgc", "lab02/app1", false, "sha",
+                                     {{"a.c", "int main;"}});
+  }
   GradeRecord grade(double score) {
     GradeRecord g;
     g.score = score;

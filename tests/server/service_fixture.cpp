@@ -28,7 +28,9 @@ std::string temp_dir(const std::string& tag) {
   return t;
 }
 
-std::string source_path(const std::string& rel) { return std::string(GLGRADE_SOURCE_DIR) + "/" + rel; }
+std::string source_path(const std::string& rel) {
+  return std::string(GLGRADE_SOURCE_DIR) + "/" + rel;
+}
 
 std::string read_source(const std::string& rel) {
   std::ifstream in(source_path(rel), std::ios::binary);
@@ -36,7 +38,9 @@ std::string read_source(const std::string& rel) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-std::string server_bin() { return GLGRADE_SERVER_BIN; }
+std::string server_bin() {
+  return GLGRADE_SERVER_BIN;
+}
 
 // ---- Http -----------------------------------------------------------------------------------
 
@@ -52,15 +56,19 @@ httplib::Headers Http::headers() const {
 }
 
 void Http::login(const std::string& user, const std::string& password) {
-  auto r = c_->Post("/api/v1/login", headers(), json{{"username", user}, {"password", password}}.dump(),
-                    "application/json");
+  auto r = c_->Post("/api/v1/login", headers(),
+                    json{{"username", user}, {"password", password}}.dump(), "application/json");
   if (!r || r->status != 200)
     throw std::runtime_error("log-in of " + user + " failed: " + (r ? r->body : "no answer"));
   token_ = json::parse(r->body)["token"];
 }
 
-httplib::Result Http::get(const std::string& path) { return c_->Get(path.c_str(), headers()); }
-httplib::Result Http::del(const std::string& path) { return c_->Delete(path.c_str(), headers()); }
+httplib::Result Http::get(const std::string& path) {
+  return c_->Get(path.c_str(), headers());
+}
+httplib::Result Http::del(const std::string& path) {
+  return c_->Delete(path.c_str(), headers());
+}
 
 httplib::Result Http::post_json(const std::string& path, const json& body) {
   return c_->Post(path.c_str(), headers(), body.dump(), "application/json");
@@ -111,7 +119,8 @@ json Http::wait_for(int64_t id, const std::function<bool(const json&)>& pred, do
 
 json Http::wait_done(int64_t id, double seconds) {
   return wait_for(
-      id, [](const json& s) { return s["status"] == "graded" || s["status"] == "failed"; }, seconds);
+      id, [](const json& s) { return s["status"] == "graded" || s["status"] == "failed"; },
+      seconds);
 }
 
 // ---- TestService ----------------------------------------------------------------------------
@@ -155,9 +164,11 @@ Http TestService::user(const std::string& username, const std::string& role,
                                          {"display_name", "Name " + username},
                                          {"role", role == "admin" ? "admin" : role},
                                          {"password", pw}});
-  if (!r || r->status != 201) throw std::runtime_error("cannot make " + username + ": " + (r ? r->body : ""));
+  if (!r || r->status != 201)
+    throw std::runtime_error("cannot make " + username + ": " + (r ? r->body : ""));
   if (!course.empty() && role != "admin") {
-    r = a.post_json("/api/v1/courses/" + course + "/members", {{"username", username}, {"role", role}});
+    r = a.post_json("/api/v1/courses/" + course + "/members",
+                    {{"username", username}, {"role", role}});
     if (!r || r->status != 200) throw std::runtime_error("cannot enrol " + username);
   }
   Http h(port());

@@ -42,7 +42,8 @@ class Http {
   httplib::Result del(const std::string& path);
   httplib::Result post_json(const std::string& path, const json& body);
   httplib::Result put_json(const std::string& path, const json& body);
-  httplib::Result post_raw(const std::string& path, const std::string& body, const std::string& type);
+  httplib::Result post_raw(const std::string& path, const std::string& body,
+                           const std::string& type);
   httplib::Result post_parts(const std::string& path, const std::vector<Part>& parts);
   // GET whose body is JSON (asserts on the status).
   json get_json(const std::string& path, int want_status = 200);

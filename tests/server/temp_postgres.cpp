@@ -1,12 +1,12 @@
 #include "temp_postgres.h"
 
+#include <glob.h>
 #include <pwd.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <glob.h>
 #include <stdexcept>
 #include <vector>
 
@@ -66,19 +66,22 @@ TempPostgres::TempPostgres() {
   if (!user_.empty()) {
     const passwd* pw = ::getpwnam(user_.c_str());
     if (!pw) throw std::runtime_error("no user nobody to run PostgreSQL as");
-    if (::chown(dir_.c_str(), pw->pw_uid, pw->pw_gid) != 0) throw std::runtime_error("chown failed");
+    if (::chown(dir_.c_str(), pw->pw_uid, pw->pw_gid) != 0)
+      throw std::runtime_error("chown failed");
   }
   port_ = 20000 + static_cast<int>(::getpid() % 20000);
   const std::string log = dir_ + "/log";
-  if (!run_as(user_, {bin_ + "/initdb", "-D", dir_ + "/data", "-A", "trust", "-U", "glgrade",
-                      "--no-sync", "-E", "UTF8", "--locale=C"},
+  if (!run_as(user_,
+              {bin_ + "/initdb", "-D", dir_ + "/data", "-A", "trust", "-U", "glgrade", "--no-sync",
+               "-E", "UTF8", "--locale=C"},
               log))
     throw std::runtime_error("initdb failed: see " + log);
   // fsync off: a test cluster need not survive a power cut, and it makes the tests quick.
-  if (!run_as(user_, {bin_ + "/pg_ctl", "-D", dir_ + "/data", "-l", log, "-w", "-t", "60", "-o",
-                      "-c listen_addresses='' -c unix_socket_directories=" + dir_ + " -p " +
-                          std::to_string(port_) + " -c fsync=off -c max_connections=200",
-                      "start"},
+  if (!run_as(user_,
+              {bin_ + "/pg_ctl", "-D", dir_ + "/data", "-l", log, "-w", "-t", "60", "-o",
+               "-c listen_addresses='' -c unix_socket_directories=" + dir_ + " -p " +
+                   std::to_string(port_) + " -c fsync=off -c max_connections=200",
+               "start"},
               ""))
     throw std::runtime_error("pg_ctl start failed: see " + log);
 }
@@ -91,7 +94,8 @@ TempPostgres::~TempPostgres() {
 
 std::string TempPostgres::fresh_database() {
   const std::string name = "t" + std::to_string(::getpid()) + "_" + std::to_string(next_++);
-  if (!run_as(user_, {bin_ + "/createdb", "-h", dir_, "-p", std::to_string(port_), "-U", "glgrade", name},
+  if (!run_as(user_,
+              {bin_ + "/createdb", "-h", dir_, "-p", std::to_string(port_), "-U", "glgrade", name},
               dir_ + "/log"))
     throw std::runtime_error("createdb failed");
   return "postgresql://glgrade@/" + name + "?host=" + dir_ + "&port=" + std::to_string(port_);
