@@ -22,6 +22,7 @@ add_library(glgrade_server STATIC
   api_submissions.cpp
   api_courses.cpp
   api_rubrics.cpp
+  slow_clients.cpp
   service.cpp
 )
 target_include_directories(glgrade_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}

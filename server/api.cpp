@@ -2,6 +2,7 @@
 
 #include "auth.h"
 #include "harness/grade/pipeline.h"
+#include "slow_clients.h"
 
 namespace glgrade::server {
 
@@ -23,7 +24,8 @@ Api::Api(const Config& config, Store& store, Catalog& catalog, Metrics& metrics,
       per_login_(10.0 / 60, 10) {}
 
 Api::Handler Api::open(Handler h) {
-  return [h = std::move(h)](const httplib::Request& req, httplib::Response& res) {
+  return [this, h = std::move(h)](const httplib::Request& req, httplib::Response& res) {
+    if (guard_) guard_->handling(req.remote_addr, req.remote_port);
     try {
       h(req, res);
     } catch (const ApiError& e) {

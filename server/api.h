@@ -19,6 +19,8 @@
 
 namespace glgrade::server {
 
+class SlowClientGuard;  // slow_clients.h
+
 // The authenticated caller of a request.
 struct Caller {
   User user;
@@ -34,6 +36,7 @@ class Api {
   Api(const Config& config, Store& store, Catalog& catalog, Metrics& metrics,
       std::function<void()> on_enqueue);
   void install(httplib::Server& server);
+  void set_guard(SlowClientGuard* g) { guard_ = g; }
 
   using Handler = std::function<void(const httplib::Request&, httplib::Response&)>;
   using AuthHandler =
@@ -68,6 +71,7 @@ class Api {
   Metrics& metrics_;
   std::function<void()> on_enqueue_;
   RateLimiter per_token_, per_student_submit_, per_login_;
+  SlowClientGuard* guard_ = nullptr;
 };
 
 // Regex pieces of the routes: a course id, an assignment id (labNN/NAME), a number.

@@ -7,6 +7,7 @@
 #include "auth.h"
 #include "harness/grade/rubric.h"
 #include "sandbox/sandbox.h"
+#include "slow_clients.h"
 
 namespace glgrade::server {
 namespace fs = std::filesystem;
@@ -72,7 +73,12 @@ void Service::install_routes() {
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr) {
         send_error(res, ApiError{500, "internal error (the grader's fault, not yours)"});
       });
+  http_->set_pre_routing_handler([this](const httplib::Request& req, httplib::Response&) {
+    if (guard_) guard_->request_started(req.remote_addr, req.remote_port);
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
   http_->set_logger([this](const httplib::Request& req, const httplib::Response& res) {
+    if (guard_) guard_->answered(req.remote_addr, req.remote_port);
     metrics_.count_http(res.status);
     if (res.status >= 500)
       std::fprintf(stderr, "glgrade serve: %s %s -> %d\n", req.method.c_str(),
@@ -141,6 +147,8 @@ void Service::start() {
   if (port_ <= 0)
     throw std::runtime_error("cannot listen on " + config_.host + ":" +
                              std::to_string(config_.port));
+  guard_ = std::make_unique<SlowClientGuard>(port_, config_.header_timeout_seconds, 60);
+  api_->set_guard(guard_.get());
   listener_ = std::thread([this] { http_->listen_after_bind(); });
   if (!config_.quiet)
     std::fprintf(stderr,
@@ -154,6 +162,8 @@ void Service::stop() {
   stopped_ = true;
   if (http_) http_->stop();
   if (listener_.joinable()) listener_.join();
+  if (api_) api_->set_guard(nullptr);
+  guard_.reset();
   if (workers_) workers_->stop();
   workers_.reset();
 }

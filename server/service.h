@@ -18,6 +18,8 @@
 
 namespace glgrade::server {
 
+class SlowClientGuard;  // slow_clients.h
+
 class Service {
  public:
   explicit Service(Config config);
@@ -43,6 +45,7 @@ class Service {
   std::unique_ptr<Workers> workers_;
   std::unique_ptr<Api> api_;
   std::unique_ptr<httplib::Server> http_;
+  std::unique_ptr<SlowClientGuard> guard_;
   std::thread listener_;
   int port_ = 0;
   bool stopped_ = false;

@@ -10,7 +10,7 @@ target_compile_definitions(glgrade_server_testing PUBLIC
 foreach(t queue api bad_input fault)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.cpp)
     add_executable(server_${t}_test ${t}_test.cpp)
-    target_link_libraries(server_${t}_test PRIVATE glgrade_server_testing GTest::gtest_main)
+    target_link_libraries(server_${t}_test PRIVATE glgrade_server_testing GTest::gtest_main archive)
     add_dependencies(server_${t}_test glgrade-server)
     # One ctest entry per back end, not per test: each process starts its own PostgreSQL once
     # (initdb takes seconds) and every test of the binary shares it.

@@ -399,6 +399,82 @@ TEST_P(ApiTest, HealthAndMetricsAnswerWithoutAToken) {
   EXPECT_EQ(json::parse(page->body)["error"]["code"], "not_found");
 }
 
+// The course's lab02/app1 rubric as an instructor would upload it: the files it names beside it.
+json uploadable_rubric() {
+  json r = json::parse(read_source("rubrics/lab02/app1.json"), nullptr, true, true);
+  r["reference"] = "app1_patrat.c";
+  r["variants"] = json::array(
+      {{{"files", "bug_up_down_swapped.c"}, {"loses", {"up_moves_up", "down_moves_down"}}}});
+  return r;
+}
+
+std::vector<Part> rubric_parts(const json& rubric) {
+  return {{"rubric", rubric.dump(), "app1.json", "application/json"},
+          {"files", read_source(kReference), "app1_patrat.c"},
+          {"files", read_source(kSwapped), "bug_up_down_swapped.c"}};
+}
+
+TEST_P(ApiTest, ARubricChangeIsCheckedPublishedAndRegradesWithTheNewVersion) {
+  auto svc = start(1);
+  Http teacher = svc->user("teacher", "instructor");
+  Http ana = svc->user("ana");
+  const int64_t id = submitted(ana.submit({{"patrat.c", read_source(kSwapped)}}));
+  const json before = ana.wait_done(id);
+  ASSERT_EQ(before["max_score"], 10);
+
+  // Refused with the loader's or the check's words, and nothing kept.
+  json typo = uploadable_rubric();
+  typo["criteria"][1]["captrue"] = "initial";
+  auto r = teacher.post_parts("/api/v1/courses/sgc/rubrics", rubric_parts(typo));
+  ASSERT_EQ(r->status, 422) << r->body;
+  EXPECT_NE(r->body.find("criteria[1]"), std::string::npos) << r->body;
+  json escape = uploadable_rubric();
+  escape["reference"] = "../../../etc/passwd";
+  r = teacher.post_parts("/api/v1/courses/sgc/rubrics", rubric_parts(escape));
+  ASSERT_EQ(r->status, 422) << r->body;
+  EXPECT_NE(r->body.find("bare names"), std::string::npos) << r->body;
+  json wrong = uploadable_rubric();
+  wrong["variants"][0]["loses"] = {"initial"};
+  r = teacher.post_parts("/api/v1/courses/sgc/rubrics", rubric_parts(wrong));
+  ASSERT_EQ(r->status, 422) << r->body;
+  const json refused = json::parse(r->body)["error"];
+  ASSERT_FALSE(refused["problems"].empty());
+  EXPECT_NE(refused["problems"][0].get<std::string>().find("must lose exactly"), std::string::npos)
+      << refused.dump();
+  EXPECT_EQ(
+      ana.post_parts("/api/v1/courses/sgc/rubrics", rubric_parts(uploadable_rubric()))->status,
+      403);
+
+  // A change: LEFT is worth 3 points now, 12 in all.
+  json changed = uploadable_rubric();
+  changed["points"] = 12;
+  for (json& c : changed["criteria"])
+    if (c["id"] == "left_still_moves_left") c["points"] = 3;
+  r = teacher.post_parts("/api/v1/courses/sgc/rubrics", rubric_parts(changed));
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json draft = json::parse(r->body);
+  EXPECT_EQ(draft["check"]["ok"], true);
+  EXPECT_EQ(draft["check"]["variants"], 1);
+  ASSERT_EQ(draft["frames"].size(), 4u);
+  EXPECT_EQ(teacher.get(draft["frames"][0]["url"].get<std::string>())->status, 200);
+  EXPECT_EQ(ana.get(draft["frames"][0]["url"].get<std::string>())->status, 403);
+  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["points"], 10) << "not live before publishing";
+  r = teacher.post_json(draft["publish"].get<std::string>(), json::object());
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(json::parse(r->body)["rubric_version"], draft["draft"]);
+  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["points"], 12);
+  EXPECT_EQ(ana.get_json("/api/v1/submissions/" + std::to_string(id))["max_score"], 10)
+      << "a grade stays as it was until re-graded";
+  ASSERT_EQ(teacher.post_json("/api/v1/courses/sgc/assignments/lab02/app1/regrade", json::object())
+                ->status,
+            202);
+  const json after = teacher.wait_done(id);
+  EXPECT_EQ(after["max_score"], 12);
+  EXPECT_EQ(after["rubric_version"], draft["draft"]);
+  EXPECT_EQ(after["score"], before["score"].get<double>() + 2)
+      << "LEFT still works in the buggy program";
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, ApiTest, ::testing::Values("sqlite", "postgresql"),
                          [](const auto& info) { return info.param; });
 
