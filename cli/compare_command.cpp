@@ -1,9 +1,14 @@
+// Subcommands done by another binary of glgrade's, which parses its own arguments with CLI11 and
+// answers --help: `glgrade compare` (glgrade-compare) and `glgrade grade|check|bless|
+// assignments` (glgrade-grader). Linking their OpenCV here would cost every `glgrade run` its
+// start-up time.
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "commands.h"
@@ -11,36 +16,105 @@
 namespace glgrade::cli {
 
 namespace {
-// Replaces this process with `bin`, giving it argv[0..argc) after `first` (its command word).
-int exec_helper(const char* env_name, const char* built, const char* first, int argc,
-                char** argv, int skip) {
+
+// Replaces this process with `bin` ($env_name overrides the built one), argv[0] = `argv0`.
+int exec_binary(const char* env_name, const char* built, const std::vector<std::string>& head,
+                const std::vector<std::string>& args) {
   const char* env = std::getenv(env_name);
   const char* bin = env && *env ? env : built;
-  std::vector<char*> args = {const_cast<char*>(first)};
-  for (int i = skip; i < argc; ++i) args.push_back(argv[i]);
-  args.push_back(nullptr);
-  ::execv(bin, args.data());
-  std::fprintf(stderr, "glgrade %s: cannot run %s: %s\n", argv[0], bin, std::strerror(errno));
-  return 3;
+  std::vector<char*> argv;
+  for (const std::string& a : head) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  ::execv(bin, argv.data());
+  std::fprintf(stderr, "glgrade %s: cannot run %s: %s\n", head.back().c_str(), bin,
+               std::strerror(errno));
+  return kExitGraderFault;
 }
+
+// A subcommand whose every argument, --help included, goes to the other binary as written.
+CLI::App* pass_through(CLI::App& app, const char* name, const char* help) {
+  CLI::App* sub = app.add_subcommand(name, help);
+  sub->prefix_command();
+  sub->set_help_flag();
+  return sub;
+}
+
+Command grader(CLI::App& app, const char* name, const char* help) {
+  CLI::App* sub = pass_through(app, name, help);
+  const std::string n = name;
+  return {sub, [sub, n] {
+            return exec_binary("GLGRADE_GRADER_BIN", GLGRADE_GRADER_BIN, {"glgrade-grader", n},
+                               sub->remaining());
+          }};
+}
+
 }  // namespace
 
-int compare_command(int argc, char** argv) {
-  return exec_helper("GLGRADE_COMPARE_BIN", GLGRADE_COMPARE_BIN, "compare", argc, argv, 1);
+Command add_compare_command(CLI::App& app) {
+  CLI::App* sub = pass_through(
+      app, "compare",
+      "Compare two frames: glgrade compare REF.png SUB.png [--settings S.json] [--out DIR]; "
+      "prints the result as JSON (glgrade compare --help)");
+  return {sub, [sub] {
+            return exec_binary("GLGRADE_COMPARE_BIN", GLGRADE_COMPARE_BIN, {"compare"},
+                               sub->remaining());
+          }};
 }
 
-int grader_command(int argc, char** argv) {
-  // glgrade-grader's own argv[1] is the command (grade, check...), as ours.
-  return exec_helper("GLGRADE_GRADER_BIN", GLGRADE_GRADER_BIN, "glgrade-grader", argc, argv, 0);
+Command add_assignments_command(CLI::App& app) {
+  return grader(app, "assignments",
+                "List every assignment id with its title (glgrade assignments --help)");
 }
 
-int server_command(int argc, char** argv) {
+Command add_grade_command(CLI::App& app) {
+  return grader(app, "grade",
+                "Grade a submission: glgrade grade -a ID FILE... [--out DIR] [--lang ro|en] "
+                "[--format gradescope] (glgrade grade --help)");
+}
+
+Command add_check_command(CLI::App& app) {
+  return grader(app, "check",
+                "Check assignments: references, golden frames, variants (glgrade check --help)");
+}
+
+Command add_bless_command(CLI::App& app) {
+  return grader(app, "bless",
+                "Rewrite assignments' golden frame hashes after looking at the frames "
+                "(glgrade bless --help)");
+}
+
+// `glgrade serve|worker|admin`: glgrade-server (server/main.cpp), which links the HTTP server,
+// the database clients and the grading pipeline.
+Command server_binary(CLI::App& app, const char* name, const char* help) {
+  CLI::App* sub = pass_through(app, name, help);
+  const std::string n = name;
+  return {sub, [sub, n] {
 #ifdef GLGRADE_SERVER_BIN
-  return exec_helper("GLGRADE_SERVER_BIN", GLGRADE_SERVER_BIN, "glgrade-server", argc, argv, 0);
+            return exec_binary("GLGRADE_SERVER_BIN", GLGRADE_SERVER_BIN, {"glgrade-server", n},
+                               sub->remaining());
 #else
-  std::fprintf(stderr, "glgrade %s: this build has no server (server/ was skipped)\n", argv[0]);
-  return 3;
+            std::fprintf(stderr, "glgrade %s: this build has no server (server/ was skipped)\n",
+                         n.c_str());
+            return kExitGraderFault;
 #endif
+          }};
+}
+
+Command add_serve_command(CLI::App& app) {
+  return server_binary(app, "serve",
+                "The grading service: glgrade serve [--listen HOST:PORT] [--data DIR] "
+                "[--db postgresql://...] (glgrade serve --help)");
+}
+
+Command add_worker_command(CLI::App& app) {
+  return server_binary(app, "worker",
+                "A grading worker of a service whose database it shares (glgrade worker --help)");
+}
+
+Command add_admin_command(CLI::App& app) {
+  return server_binary(app, "admin",
+                "Accounts and courses in the service's database (glgrade admin --help)");
 }
 
 }  // namespace glgrade::cli

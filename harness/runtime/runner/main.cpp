@@ -12,11 +12,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "common/read_file.h"
 #include "core/runtime.h"
 #include "load.h"
 #include "trace/trace.h"
@@ -55,7 +54,7 @@ void on_exit_hook(int status, void*) {
 std::string read_control_line() {
   std::string line;
   char c;
-  while (line.size() < 4096) {
+  while (line.size() < (64 << 10)) {  // sources, include folders and renames
     ssize_t n = ::read(0, &c, 1);
     if (n <= 0 || c == '\n') break;
     line += c;
@@ -97,7 +96,7 @@ constexpr unsigned kTccSeconds = 5;
 struct Args {
   std::string script, program = "program", wrap_list, so;
   bool tcc = false;
-  std::vector<std::string> sources, include_dirs;
+  std::vector<std::string> sources, include_dirs, renames;
 };
 
 // False when the host wrote something else or closed the pipe: a compile error, the pool closing.
@@ -113,16 +112,15 @@ bool read_program_line(Args* a) {
   a->so = j.value("so", "");
   a->sources = j.value("sources", std::vector<std::string>{});
   a->include_dirs = j.value("include", std::vector<std::string>{});
+  a->renames = j.value("renames", std::vector<std::string>{});
   return true;
 }
 
 bool load_script(const Args& a) {
   if (a.script.empty()) return true;
   try {
-    std::ifstream in(a.script);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    rt::load_script(glgrade::script::parse_text(ss.str()));
+    rt::load_script(glgrade::script::parse_text(
+        glgrade::read_file(a.script, glgrade::script::kMaxScriptBytes)));
     return true;
   } catch (const std::exception& e) {
     rt::fault("grader", std::string("runner: the host passed a bad script: ") + e.what());
@@ -133,7 +131,7 @@ bool load_script(const Args& a) {
 glgrade::runner::Loaded compile_here(const Args& a) {
   alarm(kTccSeconds);  // SIGALRM ends the runner: the host sees no "compiled" and runs gcc
   glgrade::runner::Loaded l =
-      glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list});
+      glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list, a.renames});
   alarm(0);
   const double ms = phase("compile");
   if (l.ok)
