@@ -74,6 +74,7 @@ struct StepEvents {
   double operator()(const Idle& i) const { return i.calls; }
   double operator()(const Wait&) const { return 0; }  // counted as time in events()
   double operator()(const Resize&) const { return 1; }
+  double operator()(const Settle&) const { return 0; }  // virtual time, bounded by its max_ms
 };
 
 struct EventCount {
