@@ -31,5 +31,9 @@ Command add_assignments_command(CLI::App& app);
 Command add_grade_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
 Command add_bless_command(CLI::App& app);
+// Done by glgrade-server (server/main.cpp).
+Command add_serve_command(CLI::App& app);
+Command add_worker_command(CLI::App& app);
+Command add_admin_command(CLI::App& app);
 
 }  // namespace glgrade::cli

@@ -84,4 +84,37 @@ Command add_bless_command(CLI::App& app) {
                 "(glgrade bless --help)");
 }
 
+// `glgrade serve|worker|admin`: glgrade-server (server/main.cpp), which links the HTTP server,
+// the database clients and the grading pipeline.
+Command server_binary(CLI::App& app, const char* name, const char* help) {
+  CLI::App* sub = pass_through(app, name, help);
+  const std::string n = name;
+  return {sub, [sub, n] {
+#ifdef GLGRADE_SERVER_BIN
+            return exec_binary("GLGRADE_SERVER_BIN", GLGRADE_SERVER_BIN, {"glgrade-server", n},
+                               sub->remaining());
+#else
+            std::fprintf(stderr, "glgrade %s: this build has no server (server/ was skipped)\n",
+                         n.c_str());
+            return kExitGraderFault;
+#endif
+          }};
+}
+
+Command add_serve_command(CLI::App& app) {
+  return server_binary(app, "serve",
+                "The grading service: glgrade serve [--listen HOST:PORT] [--data DIR] "
+                "[--db postgresql://...] (glgrade serve --help)");
+}
+
+Command add_worker_command(CLI::App& app) {
+  return server_binary(app, "worker",
+                "A grading worker of a service whose database it shares (glgrade worker --help)");
+}
+
+Command add_admin_command(CLI::App& app) {
+  return server_binary(app, "admin",
+                "Accounts and courses in the service's database (glgrade admin --help)");
+}
+
 }  // namespace glgrade::cli

@@ -17,6 +17,9 @@ Command (*const kCommands[])(CLI::App&) = {
     glgrade::cli::add_grade_command,
     glgrade::cli::add_check_command,
     glgrade::cli::add_bless_command,
+    glgrade::cli::add_serve_command,
+    glgrade::cli::add_worker_command,
+    glgrade::cli::add_admin_command,
 };
 
 }  // namespace
