@@ -14,9 +14,9 @@ function kindOf(name, extensions) {
 // Why a file cannot go (in words), or '' when it can.
 export function refusal(file, limits) {
   const name = file.name;
-  // The server refuses these names; say so before the upload.
-  if (/^[.-]/.test(name) || /[\u0000-\u001f\u007f/\\]/.test(name) || name.includes('..'))
-    return t('up.bad_name');
+  // The server takes names of letters, digits, '.', '_' and '-' only (not starting with '.' or
+  // '-', no '..'); say so before the upload.
+  if (!/^[A-Za-z0-9_][A-Za-z0-9._-]*$/.test(name) || name.includes('..')) return t('up.bad_name');
   if (new TextEncoder().encode(name).length > 128) return t('up.long_name');
   const lower = name.toLowerCase();
   if (COMPILED.some((e) => lower.endsWith(e))) return t('up.compiled');
