@@ -1,0 +1,137 @@
+// A student's way through the pages, in a real browser against a real server: log in, find
+// the assignment, read it, hand in the reference solution, watch it being graded, read the
+// result; then a buggy program's lost criterion with its difference picture.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import * as server from './lib/server.mjs';
+import { Api } from './lib/api.mjs';
+import { launch, person, login, shot, accessibility, overflow, PHONE } from './lib/browser.mjs';
+
+const lab = (f) => path.join(server.repo, 'reference_labs/lab02', f);
+let srv;
+let chromium;
+let ana;
+
+before(async () => {
+  srv = await server.start({ slot: 600 });
+  const admin = await Api.admin(srv.url);
+  ana = await admin.user('ana.pop', 'Ana Pop');
+  chromium = await launch();
+});
+after(async () => {
+  await chromium?.close();
+  await srv?.stop();
+});
+
+async function noViolations(page, where) {
+  const v = await accessibility(page);
+  assert.deepEqual(v, [], `${where}: accessibility violations ${JSON.stringify(v, null, 1)}`);
+  assert.ok((await overflow(page)) <= 0, `${where}: the page is wider than the screen`);
+}
+
+test('a student submits the reference solution, watches it progress and sees full marks and the frames', async () => {
+  const { page, errors } = await person(chromium.browser, srv.url);
+  await login(page, ana.username, ana.password);
+  const card = page.locator('.card', { hasText: 'lab02/app1' });
+  await card.getByText('fără termen').waitFor();
+  await card.getByText('niciuna încă').first().waitFor();
+  await noViolations(page, 'assignments');
+  await shot(page, 'student-assignments');
+
+  await card.getByRole('link', { name: 'Pătratul translatat sus-jos cu săgețile' }).click();
+  await page.locator('#page-title', { hasText: 'Pătratul translatat' }).waitFor();
+  const statement = page.locator('.statement');
+  assert.match(await statement.textContent(), /^Aplicația 1\./, 'the statement is in Romanian by default');
+  const hint = await page.locator('.drop .hint').textContent();
+  assert.match(hint, /Cel mult 20 fișiere, fiecare de cel mult 1 MiB, împreună cel mult 4 MiB/, 'the limits are shown before upload');
+
+  // English, and the choice is remembered across a reload.
+  await page.getByRole('button', { name: 'Read it in English' }).click();
+  await page.locator('.statement', { hasText: /^Application 1\./ }).waitFor();
+  await page.reload();
+  await page.locator('.statement', { hasText: /^Application 1\./ }).waitFor();
+  assert.equal(await page.evaluate(() => document.documentElement.lang), 'en');
+  await page.getByRole('button', { name: 'Română', exact: true }).click();
+  await page.locator('.statement', { hasText: /^Aplicația 1\./ }).waitFor();
+  await noViolations(page, 'assignment');
+  await shot(page, 'student-assignment');
+
+  await page.getByLabel('Alegeți fișierele').setInputFiles(lab('app1_patrat.c'));
+  await page.locator('.files li', { hasText: 'app1_patrat.c' }).waitFor();
+  const stages = new Set();
+  const watch = setInterval(async () => {
+    try {
+      const now = await page.locator('.steps li.now').first().getAttribute('data-stage', { timeout: 200 });
+      if (now) stages.add(now);
+    } catch { /* between two renders */ }
+  }, 50);
+  await page.getByRole('button', { name: 'Trimite' }).click();
+  await page.waitForURL(/#\/s\/\d+$/);
+  const url = page.url();
+  await page.locator('.steps').waitFor();
+  await shot(page, 'student-progress');
+  await page.locator('.score').waitFor({ timeout: 180000 });
+  clearInterval(watch);
+  assert.equal(page.url(), url, 'the page was not reloaded');
+  assert.ok(stages.size >= 2, `progress was seen in stages, saw ${[...stages]}`);
+  assert.equal(await page.locator('.steps li.done').count(), 5, 'all five stages done');
+  assert.equal((await page.locator('.score').textContent()).trim(), '10 / 10');
+  assert.equal(await page.locator('.criterion.st-passed').count(), 5);
+  assert.equal(await page.locator('.criterion.st-failed').count(), 0);
+
+  // The image criterion: reference and the student's frame side by side, and the flip.
+  const initial = page.locator('.criterion[data-criterion="initial"]');
+  await initial.locator('figure img[src^="blob:"]').nth(1).waitFor();
+  assert.deepEqual(await initial.locator('.figs figcaption').allTextContents(), ['așteptat (referința)', 'al tău', 'diferențe'], 'the reference, the student\'s frame and the difference picture');
+  await initial.getByRole('slider').fill('0');
+  await initial.getByRole('button', { name: 'Arată doar referința' }).click();
+  await initial.getByText('Se vede referința.').waitFor();
+
+  // The frames of the run as a strip, in the order they were captured.
+  const strip = page.locator('.strip[data-scenario="keys"] figure');
+  await page.locator('#frames-title').scrollIntoViewIfNeeded();
+  await page.locator('.strip[data-scenario="keys"] figcaption', { hasText: 'la ' }).first().waitFor();
+  const names = (await strip.locator('figcaption').allTextContents()).map((c) => c.split(' ')[0]);
+  assert.deepEqual(names, ['initial', 'moved_up', 'moved_down', 'moved_left']);
+  await strip.locator('img[src^="blob:"]').nth(3).waitFor();
+  for (const img of await strip.locator('img').all())
+    assert.ok(await img.evaluate((i) => i.complete && i.naturalWidth === 300 && i.naturalHeight === 200), 'a 300x200 frame');
+  await noViolations(page, 'result');
+  await shot(page, 'student-result');
+
+  // History: on the assignment's page, with this submission.
+  await page.getByRole('link', { name: 'lab02/app1' }).click();
+  const row = page.locator('table tbody tr').first();
+  await row.waitFor();
+  assert.match(await row.textContent(), /10 \/ 10/);
+  assert.match(await row.textContent(), /evaluată/);
+  assert.deepEqual(errors, []);
+});
+
+test('a buggy submission shows the criterion it lost and its difference picture', async () => {
+  const { page, errors } = await person(chromium.browser, srv.url);
+  await login(page, ana.username, ana.password);
+  await page.goto('/#/a/sgc/lab02/app1');
+  await page.getByLabel('Alegeți fișierele').setInputFiles(lab('variants/app1/bug_moved_at_start.c'));
+  await page.getByRole('button', { name: 'Trimite' }).click();
+  await page.locator('.score').waitFor({ timeout: 180000 });
+  const lost = page.locator('.criterion[data-criterion="initial"]');
+  assert.match(await lost.textContent(), /pierdut/);
+  assert.match(await lost.textContent(), /La pornire programul trebuie să afișeze pătratul din patrat.c/);
+  assert.notEqual((await page.locator('.score').textContent()).trim(), '10 / 10');
+  const diff = lost.locator('figure', { hasText: 'diferențe' }).locator('img');
+  await diff.and(page.locator('img[src^="blob:"]')).waitFor();
+  assert.ok(await diff.evaluate((i) => i.complete && i.naturalWidth > 0), 'the difference picture loaded');
+  await shot(page, 'student-result-lost');
+
+  // The same result on a phone.
+  const phone = await person(chromium.browser, srv.url, PHONE);
+  await login(phone.page, ana.username, ana.password);
+  await phone.page.goto(page.url());
+  await phone.page.locator('.criterion[data-criterion="initial"] figure img[src^="blob:"]').first().waitFor();
+  await noViolations(phone.page, 'result on a phone');
+  await shot(phone.page, 'student-result-phone');
+  assert.deepEqual(errors, []);
+  assert.deepEqual(phone.errors, []);
+});
