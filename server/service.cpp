@@ -51,6 +51,9 @@ void Service::install_routes() {
   http_->set_write_timeout(5, 0);
   http_->set_keep_alive_timeout(5);
   http_->set_keep_alive_max_count(1000);
+  // An answer is written as headers then body: with Nagle's algorithm the body waits for the
+  // client's delayed ACK, 40 ms on every JSON answer and every file of the pages.
+  http_->set_tcp_nodelay(true);
   // The largest request: a whole submission and its multipart framing.
   http_->set_payload_max_length(config_.uploads.max_total_bytes + (256 << 10));
   http_->set_error_handler([](const httplib::Request& req, httplib::Response& res) {
