@@ -6,6 +6,7 @@ import { t } from './i18n.js';
 
 const TOKEN = 'glgrade.token';
 const NEXT = 'glgrade.next';
+const ME = 'glgrade.me';
 
 export class ApiError extends Error {
   constructor(status, code, message, extra = {}) {
@@ -33,8 +34,21 @@ export const session = {
   set(token) {
     sessionStorage.setItem(TOKEN, token);
   },
+  // The caller's own /api/v1/me, kept beside the token so that a reload shows the page at
+  // once (and checked again in the background).
+  get me() {
+    try {
+      return this.token ? JSON.parse(sessionStorage.getItem(ME)) : null;
+    } catch {
+      return null;
+    }
+  },
+  keepMe(me) {
+    sessionStorage.setItem(ME, JSON.stringify(me));
+  },
   clear() {
     sessionStorage.removeItem(TOKEN);
+    sessionStorage.removeItem(ME);
     for (const u of images.values()) u.then((x) => URL.revokeObjectURL(x)).catch(() => {});
     images.clear();
   },

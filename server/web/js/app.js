@@ -4,31 +4,25 @@ import { h, fill } from './dom.js';
 import { call, session, whenExpired } from './api.js';
 import { t, getLang, setLang, onLang, setTimeZone } from './i18n.js';
 import { errorBox, loading } from './ui.js';
-import { loginPage } from './pages/login.js';
-import { assignmentsPage } from './pages/assignments.js';
-import { assignmentPage } from './pages/assignment.js';
-import { submissionPage } from './pages/submission.js';
-import { runPage } from './pages/run.js';
-import { classPage } from './pages/class.js';
-import { studentPage } from './pages/student.js';
-import { rubricPage, draftPage } from './pages/rubric.js';
-import { rosterPage } from './pages/roster.js';
 
+// Each page's module is loaded when it is first shown: a result page does not wait for the
+// instructor's pages (index.html preloads what every page shares).
+const lazy = (file, name) => () => import(`./pages/${file}.js`).then((m) => m[name]);
 const SEG = '([^/?#]+)';
 const ROUTES = [
-  [/^\/login$/, loginPage, { public: true }],
-  [/^\/$/, assignmentsPage],
-  [new RegExp(`^/a/${SEG}/(lab\\d{2})/${SEG}$`), assignmentPage],
-  [/^\/s\/(\d+)$/, submissionPage],
-  [new RegExp(`^/s/(\\d+)/runs/${SEG}$`), runPage],
-  [new RegExp(`^/i/${SEG}/(lab\\d{2})/${SEG}$`), classPage],
-  [new RegExp(`^/i/${SEG}/students/${SEG}$`), studentPage],
-  [new RegExp(`^/i/${SEG}/rubrics$`), rubricPage],
-  [new RegExp(`^/i/${SEG}/drafts/([0-9a-f]{64})$`), draftPage],
-  [new RegExp(`^/i/${SEG}/roster$`), rosterPage],
+  [/^\/login$/, lazy('login', 'loginPage'), { public: true }],
+  [/^\/$/, lazy('assignments', 'assignmentsPage')],
+  [new RegExp(`^/a/${SEG}/(lab\\d{2})/${SEG}$`), lazy('assignment', 'assignmentPage')],
+  [/^\/s\/(\d+)$/, lazy('submission', 'submissionPage')],
+  [new RegExp(`^/s/(\\d+)/runs/${SEG}$`), lazy('run', 'runPage')],
+  [new RegExp(`^/i/${SEG}/(lab\\d{2})/${SEG}$`), lazy('class', 'classPage')],
+  [new RegExp(`^/i/${SEG}/students/${SEG}$`), lazy('student', 'studentPage')],
+  [new RegExp(`^/i/${SEG}/rubrics$`), lazy('rubric', 'rubricPage')],
+  [new RegExp(`^/i/${SEG}/drafts/([0-9a-f]{64})$`), lazy('rubric', 'draftPage')],
+  [new RegExp(`^/i/${SEG}/roster$`), lazy('roster', 'rosterPage')],
 ];
 
-const state = { me: null, controller: null };
+const state = { me: session.me, controller: null, checked: false };
 const main = document.getElementById('main');
 const bar = document.getElementById('bar');
 
@@ -69,6 +63,14 @@ function header() {
     langs, ...who);
 }
 
+function setMe(me) {
+  state.me = me;
+  state.checked = true;
+  session.keepMe(me);
+  setTimeZone(me.tz);
+}
+if (state.me) setTimeZone(state.me.tz);
+
 async function logout() {
   try {
     await call('/api/v1/logout', { method: 'POST', login: true });
@@ -77,6 +79,7 @@ async function logout() {
   }
   session.clear();
   state.me = null;
+  state.checked = false;
   go('/login');
 }
 
@@ -85,6 +88,7 @@ whenExpired(() => {
   session.keepNext(here.path + (here.query.toString() ? `?${here.query}` : ''));
   session.clear();
   state.me = null;
+  state.checked = false;
   location.hash = '/login?expired=1';
 });
 
@@ -93,13 +97,13 @@ async function render() {
   const controller = new AbortController();
   state.controller = controller;
   const { path, query } = current();
-  let page = null;
+  let load = null;
   let params = [];
   let opts = {};
   for (const [re, f, o] of ROUTES) {
     const m = path.match(re);
     if (m) {
-      page = f;
+      load = f;
       params = m.slice(1).map(decodeURIComponent);
       opts = o || {};
       break;
@@ -112,21 +116,30 @@ async function render() {
     return;
   }
   try {
+    const pageModule = load ? load() : null;
     if (!opts.public && !state.me) {
       header();
       fill(main, loading());
-      state.me = await call('/api/v1/me', { signal: controller.signal });
-      setTimeZone(state.me.tz);
+      setMe(await call('/api/v1/me', { signal: controller.signal }));
+    } else if (!opts.public && !state.checked) {
+      // Who the caller is was kept from before a reload: the page goes on with it while the
+      // server is asked again (a lapsed token sends the person to the log-in page from here).
+      state.checked = true;
+      call('/api/v1/me').then((me) => {
+        const changed = JSON.stringify(me) !== JSON.stringify(state.me);
+        setMe(me);
+        if (changed) render();
+      }).catch(() => {});
     }
     header();
+    const page = pageModule ? await pageModule : null;
     if (!page) {
       fill(main, h('h1', { tabindex: '-1' }, t('common.no_page')),
         h('p', {}, h('a', { href: '#/' }, t('nav.assignments'))));
       return;
     }
     fill(main, loading());
-    const ctx = { main, params, query, me: state.me, signal: controller.signal, go, rerender: render,
-      setMe: (me) => { state.me = me; setTimeZone(me.tz); } };
+    const ctx = { main, params, query, me: state.me, signal: controller.signal, go, rerender: render, setMe };
     await page(ctx);
     if (controller.signal.aborted) return;
     const title = document.getElementById('page-title');

@@ -323,6 +323,7 @@ export async function submissionPage(ctx) {
     head.querySelector('h1').textContent = text;
     document.title = `${text} — glgrade`;
   };
+  const dataAt = performance.now();
   if (!g) {
     // Not graded yet: the assignment's title, from the assignment.
     call(paths.assignment(s.course, s.assignment), { signal })
@@ -334,8 +335,9 @@ export async function submissionPage(ctx) {
   showStaff();
   if (g) {
     // The result is on the screen: what the speed check in tests/web measures.
-    requestAnimationFrame(() => performance.mark('glgrade:result-painted'));
     performance.mark('glgrade:result-rendered');
+    performance.measure('glgrade:result-build', { start: dataAt, end: performance.now() });
+    requestAnimationFrame(() => performance.mark('glgrade:result-painted'));
   }
   loadRecords();
   if (!FINAL.has(s.status)) poll();
