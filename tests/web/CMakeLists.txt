@@ -8,6 +8,12 @@ if(NOT NODE OR NOT CHROMIUM)
   message(WARNING "tests/web: node or chromium missing (scripts/packages.txt): no browser tests")
   return()
 endif()
+execute_process(COMMAND ${NODE} -p "process.versions.node.split('.')[0]"
+  OUTPUT_VARIABLE node_major OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(node_major LESS 20)
+  message(WARNING "tests/web: Node ${node_major} is older than playwright-core needs (20): no browser tests")
+  return()
+endif()
 
 set(web_tests
   # ctest name                                  file

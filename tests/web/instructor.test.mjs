@@ -9,7 +9,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import * as server from './lib/server.mjs';
 import { Api } from './lib/api.mjs';
-import { launch, person, login, shot, accessibility, overflow, PHONE } from './lib/browser.mjs';
+import { launch, person, login, shot, noViolations, PHONE } from './lib/browser.mjs';
 
 const lab = (f) => path.join(server.repo, 'reference_labs/lab02', f);
 let srv;
@@ -30,12 +30,6 @@ after(async () => {
   await chromium?.close();
   await srv?.stop();
 });
-
-async function noViolations(p, where) {
-  const v = await accessibility(p);
-  assert.deepEqual(v, [], `${where}: accessibility violations ${JSON.stringify(v, null, 1)}`);
-  assert.ok((await overflow(p)) <= 0, `${where}: the page is wider than the screen`);
-}
 
 // RFC 4180 fields: quoted ones may hold commas and doubled quotes.
 function csvFields(line) {
@@ -227,6 +221,7 @@ test('an instructor uploads a rubric with its reference, sees the check and the 
   // A rubric that fails its check: the problems in words, nothing kept.
   const wrong = { ...rubric, id: 'lab02/app1_bad', variants: [{ files: 'bug_moved_at_start.c', loses: ['runs'] }] };
   await page.goto('/#/i/sgc/rubrics');
+  await page.locator('.draft').waitFor({ state: 'detached' });
   await page.getByLabel('Baremul (fișier .json)').setInputFiles({ name: 'app1_bad.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(wrong)) });
   await page.getByLabel('Fișierele numite de barem').setInputFiles([lab('app1_patrat.c'), lab('variants/app1/bug_moved_at_start.c')]);
   await page.getByRole('button', { name: 'Încarcă și verifică' }).click();

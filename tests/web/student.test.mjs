@@ -6,7 +6,7 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import * as server from './lib/server.mjs';
 import { Api } from './lib/api.mjs';
-import { launch, person, login, shot, accessibility, overflow, PHONE } from './lib/browser.mjs';
+import { launch, person, login, shot, noViolations, PHONE } from './lib/browser.mjs';
 
 const lab = (f) => path.join(server.repo, 'reference_labs/lab02', f);
 let srv;
@@ -23,12 +23,6 @@ after(async () => {
   await chromium?.close();
   await srv?.stop();
 });
-
-async function noViolations(page, where) {
-  const v = await accessibility(page);
-  assert.deepEqual(v, [], `${where}: accessibility violations ${JSON.stringify(v, null, 1)}`);
-  assert.ok((await overflow(page)) <= 0, `${where}: the page is wider than the screen`);
-}
 
 test('a student submits the reference solution, watches it progress and sees full marks and the frames', async () => {
   const { page, errors } = await person(chromium.browser, srv.url);
@@ -91,7 +85,7 @@ test('a student submits the reference solution, watches it progress and sees ful
   // The frames of the run as a strip, in the order they were captured.
   const strip = page.locator('.strip[data-scenario="keys"] figure');
   await page.locator('#frames-title').scrollIntoViewIfNeeded();
-  await page.locator('.strip[data-scenario="keys"] figcaption', { hasText: 'la ' }).first().waitFor();
+  await page.locator('.strip[data-scenario="keys"][data-ordered="capture"]').waitFor();
   const names = (await strip.locator('figcaption').allTextContents()).map((c) => c.split(' ')[0]);
   assert.deepEqual(names, ['initial', 'moved_up', 'moved_down', 'moved_left']);
   await strip.locator('img[src^="blob:"]').nth(3).waitFor();
@@ -132,6 +126,13 @@ test('a buggy submission shows the criterion it lost and its difference picture'
   await phone.page.locator('.criterion[data-criterion="initial"] figure img[src^="blob:"]').first().waitFor();
   await noViolations(phone.page, 'result on a phone');
   await shot(phone.page, 'student-result-phone');
+  await phone.page.goto('/#/a/sgc/lab02/app1');
+  await phone.page.locator('table tbody tr').nth(1).waitFor();
+  await noViolations(phone.page, 'assignment on a phone');
+  await shot(phone.page, 'student-assignment-phone');
+  await phone.page.goto('/#/');
+  await phone.page.locator('.card').first().waitFor();
+  await noViolations(phone.page, 'assignments on a phone');
   assert.deepEqual(errors, []);
   assert.deepEqual(phone.errors, []);
 });

@@ -117,9 +117,10 @@ async function render() {
   }
   try {
     const pageModule = load ? load() : null;
+    // The page that was is gone at once: nothing of it can be used while the next one loads.
+    fill(main, loading());
     if (!opts.public && !state.me) {
       header();
-      fill(main, loading());
       setMe(await call('/api/v1/me', { signal: controller.signal }));
     } else if (!opts.public && !state.checked) {
       // Who the caller is was kept from before a reload: the page goes on with it while the
@@ -138,7 +139,6 @@ async function render() {
         h('p', {}, h('a', { href: '#/' }, t('nav.assignments'))));
       return;
     }
-    fill(main, loading());
     const ctx = { main, params, query, me: state.me, signal: controller.signal, go, rerender: render, setMe };
     await page(ctx);
     if (controller.signal.aborted) return;

@@ -4,6 +4,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { createRequire } from 'node:module';
+import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
 
 const require = createRequire(import.meta.url);
@@ -70,11 +71,20 @@ export async function shot(page, name) {
 }
 
 export async function login(page, username, password) {
-  await page.goto('/#/login');
-  await page.getByLabel(/Nume de utilizator|User name/).fill(username);
-  await page.getByLabel(/^(Parolă|Password)$/).fill(password);
-  await page.getByRole('button', { name: /^(Intră|Log in)$/ }).click();
-  await page.locator('#page-title').filter({ hasNotText: /Autentificare|Log in/ }).waitFor();
+  try {
+    // Already on it (sent there by a lapsed session): going again would only race its render.
+    if (!/#\/login/.test(page.url())) await page.goto('/#/login');
+    await page.getByLabel(/Nume de utilizator|User name/).fill(username);
+    await page.getByLabel(/^(Parolă|Password)$/).fill(password);
+    await page.getByRole('button', { name: /^(Intră|Log in)$/ }).click();
+    await page.locator('#page-title').filter({ hasNotText: /Autentificare|Log in/ }).waitFor();
+  } catch (e) {
+    // What the page showed instead, for whoever reads the failure.
+    await shot(page, `failed-login-${username}`).catch(() => {});
+    const main = await page.locator('main').textContent({ timeout: 1000 }).catch(() => '?');
+    e.message += `\n  at ${page.url()}, the page said: ${main.slice(0, 500)}`;
+    throw e;
+  }
 }
 
 // axe-core's WCAG 2 A and AA rules on what the page shows now; returns the violations.
@@ -92,4 +102,11 @@ export async function accessibility(page) {
 // Whether anything sticks out sideways (a phone would have to scroll the page, not a table).
 export async function overflow(page) {
   return page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+}
+
+// What every page must pass where it is shown: no WCAG A/AA violation, nothing sideways.
+export async function noViolations(page, where) {
+  const v = await accessibility(page);
+  assert.deepEqual(v, [], `${where}: accessibility violations ${JSON.stringify(v, null, 1)}`);
+  assert.ok((await overflow(page)) <= 0, `${where}: the page is wider than the screen`);
 }

@@ -130,7 +130,8 @@ function framesSection(g, records) {
     const hasRef = frames.some((f) => f.reference_url);
     // Key presses take no virtual time: the times are worth showing for an animation only.
     const timed = captures.some((c) => c.virtual_ms > 0);
-    const strip = scroller('strip', t('frames.scenario', { name: scenario }), { 'data-scenario': scenario });
+    const strip = scroller('strip', t('frames.scenario', { name: scenario }),
+      { 'data-scenario': scenario, 'data-ordered': rec ? 'capture' : null });
     const draw = (ref) => fill(strip, frames.map((f) => {
       const c = info.get(f.capture);
       const when_ = c && timed ? ` · ${t('frames.at', { ms: num(c.virtual_ms, 0) })}` : '';
