@@ -1,11 +1,8 @@
 # Image comparison: pure metrics over two RGBA frames, evidence images, and `glgrade compare`.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-# Debian's OpenImageIO CMake config insists on the openimageio-tools binaries; pkg-config
-# describes the library alone.
-pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(COMPARE_PNG REQUIRED IMPORTED_TARGET libpng)
 
-# The pure comparison (OpenCV core+imgproc only). Split from the file I/O because Debian's
-# OpenImageIO drags ~250 shared libraries in and adds about a second to every process start.
+# The pure comparison (OpenCV core+imgproc only): nothing is read or written.
 add_library(glgrade_compare_core STATIC
   image.cpp
   settings.cpp
@@ -24,9 +21,12 @@ target_include_directories(glgrade_compare_core SYSTEM PUBLIC ${OpenCV_INCLUDE_D
 target_link_libraries(glgrade_compare_core PUBLIC opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 target_compile_options(glgrade_compare_core PRIVATE -Wall -Wextra)
 
-# Everything: core + PNG loading/evidence writing (OpenImageIO) + the CLI entry point.
+# Everything: core + PNG reading and evidence writing (libpng) + the CLI entry point. What the
+# grader links; its run-time libraries are listed in image_io.h. Not OpenImageIO nor OpenCV's
+# imgcodecs: Debian's pull in GDAL, FFmpeg and ~140-500 shared libraries, 0.2-1 s at every
+# process start.
 add_library(glgrade_compare STATIC image_io.cpp evidence_io.cpp cli.cpp)
-target_link_libraries(glgrade_compare PUBLIC glgrade_compare_core PRIVATE PkgConfig::OIIO)
+target_link_libraries(glgrade_compare PUBLIC glgrade_compare_core PRIVATE PkgConfig::COMPARE_PNG)
 target_compile_options(glgrade_compare PRIVATE -Wall -Wextra)
 
 # Standalone entry point for local testing; the `glgrade` binary calls cli_main() itself.

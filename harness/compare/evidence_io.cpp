@@ -1,7 +1,6 @@
 #include "harness/compare/evidence_io.h"
 
 #include <filesystem>
-#include <opencv2/imgproc.hpp>
 
 #include "harness/compare/image_io.h"
 
@@ -13,9 +12,7 @@ std::map<std::string, std::string> write_evidence(const std::string& dir, const 
   auto put = [&](const char* name, const cv::Mat& img) {
     if (img.empty()) return;
     const std::string path = (std::filesystem::path(dir) / (std::string(name) + ".png")).string();
-    cv::Mat rgba = img;
-    if (img.channels() == 1) cv::cvtColor(img, rgba, cv::COLOR_GRAY2RGBA);
-    save_png(path, rgba);
+    save_png(path, img);  // the error mask as grey: a quarter of the bytes to compress
     paths[name] = path;
   };
   put("diff", e.diff);

@@ -1,4 +1,4 @@
-// Writing evidence images to disk (OpenImageIO).
+// Writing evidence images to disk (libpng, image_io.h).
 #pragma once
 
 #include <map>

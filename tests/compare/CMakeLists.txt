@@ -13,7 +13,9 @@ add_executable(compare_tests
 target_link_libraries(compare_tests PRIVATE glgrade_compare_core opencv_quality GTest::gtest_main)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60)
 
-# File I/O and the CLI link OpenImageIO, whose start-up cost is kept out of the suite above.
-add_executable(compare_io_tests cli_test.cpp)
-target_link_libraries(compare_io_tests PRIVATE glgrade_compare GTest::gtest_main)
+# PNG files and the CLI (libpng); the tests write PNGs by hand with zlib.
+pkg_check_modules(COMPARE_TEST_ZLIB REQUIRED IMPORTED_TARGET zlib)
+add_executable(compare_io_tests cli_test.cpp image_io_test.cpp)
+target_link_libraries(compare_io_tests PRIVATE glgrade_compare PkgConfig::COMPARE_TEST_ZLIB
+                      GTest::gtest_main)
 gtest_discover_tests(compare_io_tests DISCOVERY_TIMEOUT 60)

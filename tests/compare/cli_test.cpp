@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "harness/compare/image_io.h"
+#include "png_bytes.h"
 #include "synth.h"
 
 namespace glgrade::compare {
@@ -78,6 +79,16 @@ TEST_F(Cli, UnreadablePngIsExitTwo) {
   write("broken.png", "\x89PNG\r\n\x1a\n not really");
   EXPECT_EQ(run({path("ref.png"), path("broken.png")}), 2);
   EXPECT_NE(err_.str().find("broken.png"), std::string::npos);
+}
+
+TEST_F(Cli, HugePngHeaderIsExitTwoNamingTheFileNotAnAllocationFailure) {
+  const synth::Bytes huge = synth::Png{100000, 100000}.bytes();
+  write("huge.png", std::string(huge.begin(), huge.end()));
+  EXPECT_EQ(run({path("ref.png"), path("huge.png")}), 2);
+  EXPECT_NE(err_.str().find("'" + path("huge.png") + "' is 100000x100000"), std::string::npos)
+      << err_.str();
+  EXPECT_EQ(err_.str().find("allocate"), std::string::npos) << err_.str();
+  EXPECT_TRUE(out_.str().empty());
 }
 
 TEST_F(Cli, BadSettingsAreExitTwoNamingTheKey) {
