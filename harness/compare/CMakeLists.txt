@@ -23,7 +23,7 @@ target_compile_options(glgrade_compare_core PRIVATE -Wall -Wextra)
 
 # Everything: core + PNG reading and evidence writing (libpng) + the CLI entry point. What the
 # grader links; its run-time libraries are listed in image_io.h. Not OpenImageIO nor OpenCV's
-# imgcodecs: Debian's pull in GDAL, FFmpeg and ~140-500 shared libraries, 0.2-1 s at every
+# imgcodecs: Debian's pull in GDAL, FFmpeg and 140-260 shared libraries, 0.2-1 s at every
 # process start.
 add_library(glgrade_compare STATIC image_io.cpp evidence_io.cpp cli.cpp)
 target_link_libraries(glgrade_compare PUBLIC glgrade_compare_core PRIVATE PkgConfig::COMPARE_PNG)

@@ -1,7 +1,7 @@
 // Frames on disk: PNG only, through libpng. This is the path the grader and the CLI use to read
 // reference and submitted frames and to write evidence, many times per grade, so it must cost
 // little to load and to run: libpng starts in microseconds, where Debian's OpenImageIO (and
-// OpenCV's imgcodecs, which pulls in GDAL) link ~140-500 shared libraries and cost 0.2-1 s at
+// OpenCV's imgcodecs, which pulls in GDAL) bring 140-260 shared libraries and cost 0.2-1 s at
 // every process start.
 //
 // Run-time libraries of the compare library (glgrade_compare): libopencv_core and
