@@ -1,7 +1,10 @@
 // Benchmark of the comparison on 800x600 pairs, single thread, in process, beside
 // cv::quality::QualitySSIM and ImageMagick `compare -metric AE`. Prints medians and ratios
 // measured in the same run; see docs/compare.md for recorded figures.
+#include <fcntl.h>
 #include <malloc.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +20,7 @@
 
 #include "harness/compare/compare.h"
 #include "harness/compare/deviation.h"
+#include "harness/compare/evidence_io.h"
 #include "harness/compare/flip.h"
 #include "harness/compare/image_io.h"
 #include "harness/compare/shape.h"
@@ -40,8 +44,46 @@ double median_ms(const std::function<void()>& f, int reps) {
   return t[t.size() / 2];
 }
 
-void run_quiet(const std::string& cmd) {
-  if (std::system((cmd + " >/dev/null 2>&1").c_str()) == -1) std::perror("system");
+extern "C" char** environ;
+
+// Runs argv with stdout and stderr to /dev/null; no shell, so only the program's own start-up
+// is measured.
+void run_quiet(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid;
+  if (posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ) != 0) {
+    std::perror(args[0]);
+  } else {
+    int status;
+    waitpid(pid, &status, 0);
+  }
+  posix_spawn_file_actions_destroy(&fa);
+}
+
+// Medians of process runs, interleaved (one run of each command per round) so a burst of load
+// from the machine's other users hits every command alike.
+std::vector<double> process_medians(const std::vector<std::vector<std::string>>& cmds, int reps) {
+  std::vector<std::vector<double>> t(cmds.size());
+  for (int i = -1; i < reps; ++i) {  // round -1 warms the page cache
+    for (size_t c = 0; c < cmds.size(); ++c) {
+      const auto a = Clock::now();
+      run_quiet(cmds[c]);
+      if (i >= 0)
+        t[c].push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+    }
+  }
+  std::vector<double> out;
+  for (auto& v : t) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    out.push_back(v[v.size() / 2]);
+  }
+  return out;
 }
 
 struct Row {
@@ -120,16 +162,39 @@ int main(int argc, char** argv) {
   gc::save_png(a, ref);
   gc::save_png(b, typical);
   gc::save_png(t, cv::Mat(1, 1, CV_8UC4, cv::Scalar(0, 0, 0, 255)));
-  const std::string magick = "MAGICK_THREAD_LIMIT=1 compare -metric AE ";
-  add("ImageMagick compare -metric AE, process, PNG pair",
-      median_ms([&] { run_quiet(magick + a + " " + b + " null:"); }, proc_reps));
-  add("ImageMagick compare -metric AE, process, 1x1 PNGs (fixed cost)",
-      median_ms([&] { run_quiet(magick + t + " " + t + " null:"); }, proc_reps));
-  const std::string ours = std::string("OPENCV_FOR_THREADS_NUM=1 ") + GLGRADE_COMPARE_EXE + " ";
-  add("glgrade-compare, process, PNG pair",
-      median_ms([&] { run_quiet(ours + a + " " + b); }, proc_reps));
-  add("glgrade-compare, process, 1x1 PNGs (fixed cost)",
-      median_ms([&] { run_quiet(ours + t + " " + t); }, proc_reps));
+  // The grader reads frames and writes evidence in-process, several per image criterion.
+  add("read two 800x600 PNGs (load_rgba8)", median_ms(
+                                                [&] {
+                                                  gc::load_rgba8(a);
+                                                  gc::load_rgba8(b);
+                                                },
+                                                reps));
+  const gc::Comparison loud_typical = gc::compare_images(ref, typical, loud);
+  add("write the typical pair's 4 evidence PNGs (write_evidence)",
+      median_ms([&] { gc::write_evidence((dir / "ev").string(), loud_typical.evidence); }, reps));
+
+  setenv("MAGICK_THREAD_LIMIT", "1", 1);
+  setenv("OPENCV_FOR_THREADS_NUM", "1", 1);
+  const std::vector<std::string> magick = {"compare", "-metric", "AE"};
+  auto with = [](std::vector<std::string> v, std::initializer_list<std::string> more) {
+    v.insert(v.end(), more);
+    return v;
+  };
+  const std::string ev = (dir / "ev-cli").string();
+  const std::vector<std::pair<std::string, std::vector<std::string>>> procs = {
+      {"ImageMagick compare -metric AE, process, 1x1 PNGs (fixed cost)",
+       with(magick, {t, t, "null:"})},
+      {"glgrade-compare, process, 1x1 PNGs (fixed cost)", {GLGRADE_COMPARE_EXE, t, t}},
+      {"glgrade compare (through the glgrade front), 1x1 PNGs", {GLGRADE_EXE, "compare", t, t}},
+      {"ImageMagick compare -metric AE, process, PNG pair", with(magick, {a, b, "null:"})},
+      {"glgrade-compare, process, PNG pair", {GLGRADE_COMPARE_EXE, a, b}},
+      {"glgrade-compare, process, PNG pair, --out (4 evidence PNGs)",
+       {GLGRADE_COMPARE_EXE, a, b, "--out", ev}},
+  };
+  std::vector<std::vector<std::string>> cmds;
+  for (const auto& p : procs) cmds.push_back(p.second);
+  const std::vector<double> proc_ms = process_medians(cmds, proc_reps);
+  for (size_t i = 0; i < procs.size(); ++i) add(procs[i].first, proc_ms[i]);
   std::filesystem::remove_all(dir);
 
   std::printf("800x600 RGBA8, single thread, medians of %d in-process / %d process runs\n", reps,
@@ -151,5 +216,10 @@ int main(int argc, char** argv) {
   std::printf("goal: all metrics <= 15 ms; typical pair %.2f ms, near-match %.2f ms [heap kept]\n",
               find("glgrade all metrics, typical pair [heap kept]"),
               find("glgrade all metrics, near-match pair (AA only) [heap kept]"));
+  std::printf(
+      "goal: process start <= 30 ms; glgrade-compare %.2f ms, glgrade compare %.2f ms on 1x1 "
+      "PNGs: %.2fx and %.2fx ImageMagick's compare (%.2f ms); on the pair %.2fx\n",
+      proc_ms[1], proc_ms[2], proc_ms[1] / proc_ms[0], proc_ms[2] / proc_ms[0], proc_ms[0],
+      proc_ms[4] / proc_ms[3]);
   return 0;
 }
