@@ -41,9 +41,13 @@ set_source_files_properties(flip.cpp ssim.cpp deviation.cpp shape.cpp
 # FLIP's per-pixel loop again for AVX2, picked at run time by the CPU (flip_pixel.h). Without
 # -fno-thread-jumps GCC 12 turns its selects back into branches there and vectorises nothing.
 # No FMA: contraction may round the two images' identical computations differently.
+# AVX-512 again, 512-bit vectors preferred, with contraction off: AVX-512 has FMA, and a
+# fused multiply-add would round differently from the other two builds.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_sources(glgrade_compare_core PRIVATE flip_avx2.cpp)
+  target_sources(glgrade_compare_core PRIVATE flip_avx2.cpp flip_avx512.cpp)
   set_source_files_properties(flip_avx2.cpp PROPERTIES COMPILE_OPTIONS
                               "-O3;-fno-math-errno;-fno-trapping-math;-mavx2;-fno-thread-jumps")
+  set_source_files_properties(flip_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-O3;-fno-math-errno;-fno-trapping-math;-mavx512f;-mprefer-vector-width=512;-ffp-contract=off;-fno-thread-jumps")
   set_source_files_properties(flip.cpp PROPERTIES COMPILE_DEFINITIONS GLGRADE_FLIP_AVX2)
 endif()

@@ -49,8 +49,17 @@ bool have_avx2() {
 #endif
 }
 
+bool have_avx512() {
+#ifdef GLGRADE_FLIP_AVX2
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f");
+#else
+  return false;
+#endif
+}
+
 FlipRow pick_flip_row() {
-  return have_avx2() ? flip_row_avx2 : flip_row_baseline;
+  return have_avx512() ? flip_row_avx512 : have_avx2() ? flip_row_avx2 : flip_row_baseline;
 }
 
 using YcxczRow = void (*)(const uint8_t*, int, const float*, float*, float*, float*);

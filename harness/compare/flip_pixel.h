@@ -161,6 +161,12 @@ void flip_row_avx2(const float* ry, const float* rx, const float* rz, const floa
                    const float* rpx, const float* rpy, const float* sex, const float* sey,
                    const float* spx, const float* spy, int n, float cmax, float* err);
 
+// The AVX-512 build of flip_row_body (flip_avx512.cpp); only when the CPU has AVX-512F.
+void flip_row_avx512(const float* ry, const float* rx, const float* rz, const float* sy,
+                     const float* sx, const float* sz, const float* rex, const float* rey,
+                     const float* rpx, const float* rpy, const float* sex, const float* sey,
+                     const float* spx, const float* spy, int n, float cmax, float* err);
+
 void ycxcz_row_avx2(const uint8_t* rgba, int n, const float* lut, float* y, float* cx, float* cz);
 
 }  // namespace glgrade::compare

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <vector>
+
 #include "harness/compare/deviation.h"
+#include "harness/compare/flip_pixel.h"
 #include "synth.h"
 
 namespace glgrade::compare {
@@ -91,6 +95,39 @@ TEST(Flip, WeightedPercentilesAreOrderedAndBounded) {
   EXPECT_LE(r.max, 1.0);
   // Most of the frame is unchanged, so the mean sits far below the weighted median.
   EXPECT_LT(r.mean, r.weighted_median);
+}
+
+// flip.cpp picks the per-pixel loop's build by the CPU; every build must give the same bits, or
+// a grade would depend on the machine. The baseline is this file's own copy of the loop.
+TEST(Flip, PerPixelBuildsForEachCpuAgreeBitForBit) {
+  __builtin_cpu_init();
+  const bool avx2 = __builtin_cpu_supports("avx2"), avx512 = __builtin_cpu_supports("avx512f");
+  if (!avx2 && !avx512) GTEST_SKIP() << "this CPU runs the baseline build only";
+  constexpr int n = 203;  // whole vectors and a tail in every build
+  cv::RNG rng(7);
+  std::vector<std::vector<float>> in(14, std::vector<float>(n));
+  for (int k = 0; k < 14; ++k) {
+    // Filtered Y, Cx, Cz of both images, then the detectors' small responses.
+    const float lo = k < 6 ? (k % 3 == 0 ? -16.0f : -120.0f) : -0.08f;
+    const float hi = k < 6 ? (k % 3 == 0 ? 100.0f : 120.0f) : 0.08f;
+    for (float& v : in[k]) v = rng.uniform(lo, hi);
+  }
+  float gl, ga, gb, bl, ba, bb;
+  linear_to_hunt(0, 1, 0, gl, ga, gb);
+  linear_to_hunt(0, 0, 1, bl, ba, bb);
+  const float cmax = std::pow(hyab(gl, ga, gb, bl, ba, bb), kQc);
+  auto run = [&](auto row) {
+    std::vector<float> e(n);
+    row(in[0].data(), in[1].data(), in[2].data(), in[3].data(), in[4].data(), in[5].data(),
+        in[6].data(), in[7].data(), in[8].data(), in[9].data(), in[10].data(), in[11].data(),
+        in[12].data(), in[13].data(), n, cmax, e.data());
+    return e;
+  };
+  const std::vector<float> base = run(flip_row_body);
+  EXPECT_GT(*std::max_element(base.begin(), base.end()), 0.1f);
+  if (avx2) EXPECT_EQ(std::memcmp(run(flip_row_avx2).data(), base.data(), n * 4), 0) << "AVX2";
+  if (avx512)
+    EXPECT_EQ(std::memcmp(run(flip_row_avx512).data(), base.data(), n * 4), 0) << "AVX-512";
 }
 
 TEST(Flip, TinyImagesAreHandled) {
