@@ -14,6 +14,7 @@ add_library(glgrade_compare_core STATIC
   compare.cpp
   evidence.cpp
   report.cpp
+  filter.cpp
 )
 # The repository root, so includes read "harness/compare/...".
 target_include_directories(glgrade_compare_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
@@ -50,4 +51,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(flip_avx512.cpp PROPERTIES COMPILE_OPTIONS
                               "-O3;-fno-math-errno;-fno-trapping-math;-mavx512f;-mprefer-vector-width=512;-ffp-contract=off;-fno-thread-jumps")
   set_source_files_properties(flip.cpp PROPERTIES COMPILE_DEFINITIONS GLGRADE_FLIP_AVX2)
+  # The filter passes' FMA chain for AVX-512 (filter.h): OpenCV's own loops stop at AVX2.
+  target_sources(glgrade_compare_core PRIVATE filter_avx512.cpp)
+  set_source_files_properties(filter_avx512.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mavx512f")
+  set_source_files_properties(filter.cpp PROPERTIES COMPILE_DEFINITIONS GLGRADE_FILTER_AVX512)
 endif()

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "harness/compare/filter.h"
 #include "harness/compare/flip_pixel.h"
 #include "harness/compare/tiles.h"
 
@@ -161,13 +162,12 @@ Planes to_ycxcz(const cv::Mat& rgba, const std::array<float, 256>& lut) {
 }
 
 // One-dimensional passes over a region of interest. OpenCV reads a ROI's neighbours from the
-// parent matrix, so the replicate border applies only where the parent (the span grown by the
-// margin, clamped to the image) ends at the image's edge: each output pixel sees exactly the
-// neighbourhood the whole-frame filter would, and only the wanted pixels are computed.
+// parent matrix, and so does filter_pass, so the replicate border applies only where the parent
+// (the span grown by the margin, clamped to the image) ends at the image's edge: each output
+// pixel sees exactly the neighbourhood the whole-frame filter would, and only the wanted pixels
+// are computed.
 cv::Mat hpass(const cv::Mat& plane, const cv::Rect& roi, const cv::Mat& row_kernel) {
-  cv::Mat out;
-  cv::filter2D(plane(roi), out, CV_32F, row_kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-  return out;
+  return filter_pass(plane, roi, row_kernel, cv::BORDER_REPLICATE);
 }
 
 cv::Mat vpass(const cv::Mat& plane, const cv::Rect& roi, const cv::Mat& col_kernel) {

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "harness/compare/filter.h"
 #include "harness/compare/tiles.h"
 
 namespace glgrade::compare {
@@ -20,18 +21,16 @@ cv::Mat rgb_float(const cv::Mat& rgba) {
   return f;
 }
 
-// Blurs the region of interest of m only, by a horizontal then a vertical pass. OpenCV reads a
-// ROI's neighbours from the parent matrix (the span grown by the window radius, clamped to the
-// image), so the reflect-101 border applies only at the image's own edges, as for the whole
-// frame. Two one-dimensional filter2D passes beat GaussianBlur's separable engine here.
+// Blurs the region of interest of m only, by a horizontal then a vertical pass. filter_pass
+// reads a ROI's neighbours from the parent matrix (the span grown by the window radius, clamped
+// to the image), as OpenCV does, so the reflect-101 border applies only at the image's own
+// edges, as for the whole frame. Two one-dimensional passes beat GaussianBlur's separable
+// engine here.
 cv::Mat blur(const cv::Mat& m, const cv::Rect& roi) {
   static const cv::Mat col = cv::getGaussianKernel(11, 1.5, CV_32F), row = col.t();
-  cv::Mat h, out;
-  cv::filter2D(m(cv::Rect(roi.x, 0, roi.width, m.rows)), h, CV_32F, row, cv::Point(-1, -1), 0,
-               cv::BORDER_REFLECT_101);
-  cv::filter2D(h(cv::Rect(0, roi.y, roi.width, roi.height)), out, CV_32F, col, cv::Point(-1, -1), 0,
-               cv::BORDER_REFLECT_101);
-  return out;
+  const cv::Mat h =
+      filter_pass(m, cv::Rect(roi.x, 0, roi.width, m.rows), row, cv::BORDER_REFLECT_101);
+  return filter_pass(h, cv::Rect(0, roi.y, roi.width, roi.height), col, cv::BORDER_REFLECT_101);
 }
 
 // SSIM of n values (interleaved channels) from the blurred moments.

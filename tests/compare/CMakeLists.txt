@@ -9,6 +9,7 @@ add_executable(compare_tests
   shape_test.cpp
   compare_test.cpp
   report_test.cpp
+  filter_test.cpp
 )
 target_link_libraries(compare_tests PRIVATE glgrade_compare_core opencv_quality GTest::gtest_main)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60)

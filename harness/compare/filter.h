@@ -1,0 +1,27 @@
+// The one-dimensional filter passes SSIM and FLIP are built from. Each output is what
+// cv::filter2D gives on a CPU with FMA (OpenCV's AVX2 loops): the fused multiply-add chain over
+// the kernel's non-zero taps in order, starting from 0. Where the CPU has AVX-512 the chain runs
+// in filter_avx512.cpp, 1.4-2x faster than OpenCV's AVX2 loops on this project's machine
+// (OpenCV's Debian build dispatches its filters up to AVX2 only); elsewhere cv::filter2D runs
+// itself. The bits are the same either way (tests/compare/filter_test.cpp).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace glgrade::compare {
+
+// cv::filter2D(image(roi), out, CV_32F, kernel, centre anchor, delta 0, border): the pixels
+// around roi come from image (and from the matrix image is a view of, as OpenCV reads them),
+// and `border` (cv::BORDER_REPLICATE or cv::BORDER_REFLECT_101) applies beyond its edges.
+// image: CV_32F, any channel count; kernel: CV_32F, 1 x n (horizontal) or n x 1 (vertical),
+// n odd.
+cv::Mat filter_pass(const cv::Mat& image, const cv::Rect& roi, const cv::Mat& kernel, int border);
+
+// True when filter_pass runs its AVX-512 loop rather than cv::filter2D.
+bool filter_has_avx512();
+
+// filter_pass's AVX-512 loop (filter_avx512.cpp): out[i] is the chain over t of src[t][i] * w[t]
+// for i in [0, n). Call it only when filter_has_avx512().
+void filter_chain_avx512(const float* const* src, const float* w, int taps, int n, float* out);
+
+}  // namespace glgrade::compare
