@@ -53,6 +53,6 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(flip.cpp PROPERTIES COMPILE_DEFINITIONS GLGRADE_FLIP_AVX2)
   # The filter passes' FMA chain for AVX-512 (filter.h): OpenCV's own loops stop at AVX2.
   target_sources(glgrade_compare_core PRIVATE filter_avx512.cpp)
-  set_source_files_properties(filter_avx512.cpp PROPERTIES COMPILE_OPTIONS "-O2;-mavx512f")
+  set_source_files_properties(filter_avx512.cpp PROPERTIES COMPILE_OPTIONS "-O3;-mavx512f")
   set_source_files_properties(filter.cpp PROPERTIES COMPILE_DEFINITIONS GLGRADE_FILTER_AVX512)
 endif()

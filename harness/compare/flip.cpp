@@ -183,25 +183,35 @@ struct Filtered {
 Filtered filter_span(const Planes& p, const Kernels& k, const cv::Rect& cols,
                      const cv::Rect& rows) {
   Filtered f;
-  auto csf = [&](const cv::Mat& plane, int c) {
+  // A channel's CSF terms' horizontal passes read the plane once (filter_passes); `extra` are
+  // more horizontal kernels over the same plane, whose passes are returned.
+  auto csf = [&](const cv::Mat& plane, int c, std::vector<cv::Mat> extra = {}) {
     const auto& terms = k.colour[c];
-    cv::Mat out = vpass(hpass(plane, cols, terms[0].row), rows, terms[0].col);
-    for (size_t t = 1; t < terms.size(); ++t)
-      out += vpass(hpass(plane, cols, terms[t].row), rows, terms[t].col);
-    return out;
+    std::vector<cv::Mat> kernels;
+    for (const auto& t : terms) kernels.push_back(t.row);
+    kernels.insert(kernels.end(), extra.begin(), extra.end());
+    std::vector<cv::Mat> h = filter_passes(plane, cols, kernels, cv::BORDER_REPLICATE);
+    cv::Mat out = vpass(h[0], rows, terms[0].col);
+    for (size_t t = 1; t < terms.size(); ++t) out += vpass(h[t], rows, terms[t].col);
+    h.erase(h.begin(), h.begin() + terms.size());
+    return std::pair{out, h};
   };
-  f.y = csf(p.y, 0);
-  f.cx = csf(p.cx, 1);
-  f.cz = csf(p.cz, 2);
   // The detectors' positive and negative weights cancel, so filtering Y instead of
-  // (Y + 16) / 116 and folding 1/116 into the column kernels gives the same responses; the
-  // Gaussian's horizontal pass is shared by the y responses.
-  const cv::Mat hg = hpass(p.y, cols, k.gauss_row), he = hpass(p.y, cols, k.edge_row),
-                hp = hpass(p.y, cols, k.point_row);
+  // (Y + 16) / 116 and folding 1/116 into the column kernels gives the same responses. Y's
+  // CSF (one term) and the three detectors' horizontal passes read Y together, and the
+  // Gaussian's horizontal pass is shared by the y responses, whose vertical passes read it
+  // together.
+  auto [y, detect] = csf(p.y, 0, {k.gauss_row, k.edge_row, k.point_row});
+  f.y = y;
+  f.cx = csf(p.cx, 1).first;
+  f.cz = csf(p.cz, 2).first;
+  const cv::Mat &hg = detect[0], &he = detect[1], &hp = detect[2];
   f.ex = vpass(he, rows, k.gauss_col);
-  f.ey = vpass(hg, rows, k.edge_col);
   f.px = vpass(hp, rows, k.gauss_col);
-  f.py = vpass(hg, rows, k.point_col);
+  std::vector<cv::Mat> gy =
+      filter_passes(hg, rows, {k.edge_col, k.point_col}, cv::BORDER_REPLICATE);
+  f.ey = gy[0];
+  f.py = gy[1];
   return f;
 }
 

@@ -52,5 +52,37 @@ TEST(FilterPass, GivesCvFilter2DsBitsForEveryShapeRoiAndBorder) {
   EXPECT_EQ(cases, 768);
 }
 
+// FLIP reads Y once for its CSF and three detectors, which differ in size and zero taps.
+TEST(FilterPass, KernelsSharingAnInputEachGiveCvFilter2DsBits) {
+  if (!filter_has_avx512()) GTEST_SKIP() << "filter_passes is cv::filter2D itself on this CPU";
+  cv::RNG rng(12);
+  for (bool horizontal : {true, false}) {
+    for (int count = 1; count <= 4; ++count) {
+      cv::Mat image(57, 149, CV_32F);
+      rng.fill(image, cv::RNG::UNIFORM, -16.0, 100.0);
+      std::vector<cv::Mat> kernels;
+      for (int j = 0; j < count; ++j) {
+        const int taps = 2 * rng.uniform(1, 11) + 1;
+        cv::Mat k = cv::getGaussianKernel(taps, taps / 6.0, CV_32F);
+        if (j % 2) {
+          for (int i = 0; i < taps; ++i) k.at<float>(i) *= float(i - taps / 2);
+        }
+        kernels.push_back(horizontal ? cv::Mat(k.t()) : k);
+      }
+      for (const cv::Rect roi : {cv::Rect(0, 0, 149, 57), cv::Rect(5, 3, 131, 40)}) {
+        const std::vector<cv::Mat> got = filter_passes(image, roi, kernels, cv::BORDER_REPLICATE);
+        ASSERT_EQ(got.size(), kernels.size());
+        for (int j = 0; j < count; ++j) {
+          cv::Mat expected;
+          cv::filter2D(image(roi), expected, CV_32F, kernels[j], cv::Point(-1, -1), 0,
+                       cv::BORDER_REPLICATE);
+          EXPECT_EQ(std::memcmp(got[j].data, expected.data, expected.total() * 4), 0)
+              << "kernel " << j << " of " << count << (horizontal ? " horizontal" : " vertical");
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace glgrade::compare
