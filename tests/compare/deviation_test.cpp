@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 namespace glgrade::compare {
 namespace {
 
@@ -49,6 +51,81 @@ TEST(Deviation, CareMaskSkipsPixels) {
   cv::Mat care(4, 4, CV_8U, cv::Scalar(255));
   care.row(0).setTo(0);
   EXPECT_EQ(deviation_compare(ref, sub, kThr, 1, false, care).errors, 12);
+}
+
+// The definition, pixel by pixel, against which the four-at-a-time paths are checked.
+DeviationResult by_definition(const cv::Mat& ref, const cv::Mat& sub, std::array<int, 4> thr,
+                              int radius, bool alpha, const cv::Mat& care) {
+  const int channels = alpha ? 4 : 3;
+  auto close = [&](cv::Vec4b p, cv::Vec4b q) {
+    for (int c = 0; c < channels; ++c)
+      if (std::abs(p[c] - q[c]) > thr[c]) return false;
+    return true;
+  };
+  auto near = [&](const cv::Mat& img, int x, int y, cv::Vec4b p) {
+    for (int yy = std::max(0, y - radius); yy <= std::min(img.rows - 1, y + radius); ++yy)
+      for (int xx = std::max(0, x - radius); xx <= std::min(img.cols - 1, x + radius); ++xx)
+        if (close(p, img.at<cv::Vec4b>(yy, xx))) return true;
+    return false;
+  };
+  DeviationResult d;
+  d.error = cv::Mat::zeros(ref.size(), CV_8U);
+  d.changed = cv::Mat::zeros(ref.size(), CV_8U);
+  for (int y = 0; y < ref.rows; ++y)
+    for (int x = 0; x < ref.cols; ++x) {
+      const cv::Vec4b p = ref.at<cv::Vec4b>(y, x), q = sub.at<cv::Vec4b>(y, x);
+      bool same = true;
+      for (int c = 0; c < channels; ++c) same &= p[c] == q[c];
+      if (same || (!care.empty() && !care.at<uint8_t>(y, x))) continue;
+      d.changed.at<uint8_t>(y, x) = 255;
+      ++d.changed_count;
+      if (!close(p, q) && (!near(sub, x, y, p) || !near(ref, x, y, q))) {
+        d.error.at<uint8_t>(y, x) = 255;
+        ++d.errors;
+      }
+    }
+  return d;
+}
+
+TEST(Deviation, EqualsItsDefinitionOnNoiseForEveryRadiusThresholdAndWidth) {
+  cv::RNG rng(3);
+  int64_t errors = 0, forgiven = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = rng.uniform(1, 40), h = rng.uniform(1, 12);  // widths off the 4-pixel grid
+    // Smooth enough that a nudged pixel often finds a close neighbour.
+    cv::Mat coarse(h / 4 + 2, w / 4 + 2, CV_8UC4), ref;
+    rng.fill(coarse, cv::RNG::UNIFORM, 0, 256);
+    cv::resize(coarse, ref, {w, h}, 0, 0, cv::INTER_LINEAR);
+    cv::Mat sub = ref.clone();
+    for (int y = 0; y < h; ++y)  // a third unchanged, a third nudged, a third anything
+      for (int x = 0; x < w; ++x) {
+        cv::Vec4b& p = sub.at<cv::Vec4b>(y, x);
+        const int kind = rng.uniform(0, 3);
+        for (int c = 0; c < 4; ++c)
+          p[c] = kind == 1   ? cv::saturate_cast<uint8_t>(p[c] + rng.uniform(-12, 13))
+                 : kind == 2 ? uint8_t(rng.uniform(0, 256))
+                             : p[c];
+      }
+    const std::array<int, 4> thr{rng.uniform(0, 30), rng.uniform(0, 30), rng.uniform(0, 30),
+                                 trial % 5 == 0 ? 255 : rng.uniform(0, 30)};
+    const int radius = rng.uniform(0, 4);
+    const bool alpha = trial % 2;
+    cv::Mat care;
+    if (trial % 3 == 0) {
+      care = cv::Mat(h, w, CV_8U);
+      rng.fill(care, cv::RNG::UNIFORM, 0, 2);
+    }
+    const DeviationResult got = deviation_compare(ref, sub, thr, radius, alpha, care);
+    const DeviationResult want = by_definition(ref, sub, thr, radius, alpha, care);
+    ASSERT_EQ(got.errors, want.errors) << "trial " << trial;
+    ASSERT_EQ(got.changed_count, want.changed_count) << "trial " << trial;
+    EXPECT_EQ(cv::countNonZero(got.error != want.error), 0) << "trial " << trial;
+    EXPECT_EQ(cv::countNonZero(got.changed != want.changed), 0) << "trial " << trial;
+    errors += want.errors;
+    forgiven += want.changed_count - want.errors;
+  }
+  EXPECT_GT(errors, 500) << forgiven;  // both outcomes, many times
+  EXPECT_GT(forgiven, 500) << errors;
 }
 
 TEST(Deviation, TinyImagesDoNotReadOutOfBounds) {
