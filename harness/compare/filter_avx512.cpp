@@ -1,7 +1,6 @@
 // filter_pass's inner loop for AVX-512 (compiled with -mavx512f; filter.cpp calls it only where
-// the CPU has it). Four accumulators of 16 floats per kernel keep the FMA unit busy through its
-// latency, and each input vector loaded serves every kernel that uses its offset: the
-// horizontal passes are bound by loads that straddle cache lines. The tail runs masked, lane
+// the CPU has it). Each input vector loaded serves every chain that uses its offset (several
+// kernels over one row, or several output rows of a vertical pass). The tail runs masked, lane
 // for lane the same chain.
 #include <immintrin.h>
 
@@ -10,30 +9,29 @@
 namespace glgrade::compare {
 namespace {
 
-template <int K>
+// Q accumulators of 16 floats per chain: one chain alone needs eight in flight to cover the
+// FMA latency; two or more chains interleave and need four each.
+template <int K, int Q = (K == 1 ? 8 : 4)>
 void chain(const float* const* src, const float* w, const uint8_t* use, int offsets, int n,
            float* const* out) {
   int i = 0;
-  for (; i + 64 <= n; i += 64) {
-    __m512 a[K][4];
+  for (; i + 16 * Q <= n; i += 16 * Q) {
+    __m512 a[K][Q];
     for (int j = 0; j < K; ++j)
-      for (int q = 0; q < 4; ++q) a[j][q] = _mm512_setzero_ps();
+      for (int q = 0; q < Q; ++q) a[j][q] = _mm512_setzero_ps();
     for (int t = 0; t < offsets; ++t) {
       const float* s = src[t] + i;
-      const __m512 v0 = _mm512_loadu_ps(s), v1 = _mm512_loadu_ps(s + 16),
-                   v2 = _mm512_loadu_ps(s + 32), v3 = _mm512_loadu_ps(s + 48);
+      __m512 v[Q];
+      for (int q = 0; q < Q; ++q) v[q] = _mm512_loadu_ps(s + 16 * q);
       for (int j = 0; j < K; ++j) {
-        // A kernel without a tap here keeps its chain as it is (masked out, not added 0).
+        // A chain without a tap here stays as it is (masked out, not added 0).
         const __mmask16 on = use[t] >> j & 1 ? 0xFFFF : 0;
         const __m512 wt = _mm512_set1_ps(w[t * K + j]);
-        a[j][0] = _mm512_mask3_fmadd_ps(v0, wt, a[j][0], on);
-        a[j][1] = _mm512_mask3_fmadd_ps(v1, wt, a[j][1], on);
-        a[j][2] = _mm512_mask3_fmadd_ps(v2, wt, a[j][2], on);
-        a[j][3] = _mm512_mask3_fmadd_ps(v3, wt, a[j][3], on);
+        for (int q = 0; q < Q; ++q) a[j][q] = _mm512_mask3_fmadd_ps(v[q], wt, a[j][q], on);
       }
     }
     for (int j = 0; j < K; ++j)
-      for (int q = 0; q < 4; ++q) _mm512_storeu_ps(out[j] + i + 16 * q, a[j][q]);
+      for (int q = 0; q < Q; ++q) _mm512_storeu_ps(out[j] + i + 16 * q, a[j][q]);
   }
   for (; i < n; i += 16) {
     const __mmask16 m = n - i >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (n - i)) - 1);
