@@ -4,7 +4,9 @@
 #include <fcntl.h>
 #include <malloc.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -32,23 +34,41 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double median_ms(const std::function<void()>& f, int reps) {
+// Medians of wall-clock time and of CPU time: on a machine shared with other builds the wall
+// clock also counts the time the run waited for a core, the CPU time much less so.
+struct Timing {
+  double wall = 0, cpu = 0;  // ms
+};
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+double thread_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+Timing median_ms(const std::function<void()>& f, int reps) {
   f();  // warm caches and lazily built tables
-  std::vector<double> t;
+  std::vector<double> wall, cpu;
   for (int i = 0; i < reps; ++i) {
     const auto a = Clock::now();
+    const double c = thread_cpu_ms();
     f();
-    t.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+    cpu.push_back(thread_cpu_ms() - c);
+    wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
   }
-  std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
-  return t[t.size() / 2];
+  return {median(wall), median(cpu)};
 }
 
 extern "C" char** environ;
 
 // Runs argv with stdout and stderr to /dev/null; no shell, so only the program's own start-up
-// is measured.
-void run_quiet(const std::vector<std::string>& argv) {
+// is measured. Returns the child's CPU time (user + system), ms.
+double run_quiet(const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -57,38 +77,41 @@ void run_quiet(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   pid_t pid;
+  double cpu = 0;
   if (posix_spawnp(&pid, args[0], &fa, nullptr, args.data(), environ) != 0) {
     std::perror(args[0]);
   } else {
     int status;
-    waitpid(pid, &status, 0);
+    rusage ru{};
+    wait4(pid, &status, 0, &ru);
+    cpu = (ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) * 1e3 +
+          (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-3;
   }
   posix_spawn_file_actions_destroy(&fa);
+  return cpu;
 }
 
 // Medians of process runs, interleaved (one run of each command per round) so a burst of load
 // from the machine's other users hits every command alike.
-std::vector<double> process_medians(const std::vector<std::vector<std::string>>& cmds, int reps) {
-  std::vector<std::vector<double>> t(cmds.size());
+std::vector<Timing> process_medians(const std::vector<std::vector<std::string>>& cmds, int reps) {
+  std::vector<std::vector<double>> wall(cmds.size()), cpu(cmds.size());
   for (int i = -1; i < reps; ++i) {  // round -1 warms the page cache
     for (size_t c = 0; c < cmds.size(); ++c) {
       const auto a = Clock::now();
-      run_quiet(cmds[c]);
-      if (i >= 0)
-        t[c].push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+      const double child_cpu = run_quiet(cmds[c]);
+      if (i < 0) continue;
+      wall[c].push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+      cpu[c].push_back(child_cpu);
     }
   }
-  std::vector<double> out;
-  for (auto& v : t) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    out.push_back(v[v.size() / 2]);
-  }
+  std::vector<Timing> out;
+  for (size_t c = 0; c < cmds.size(); ++c) out.push_back({median(wall[c]), median(cpu[c])});
   return out;
 }
 
 struct Row {
   std::string name;
-  double ms;
+  Timing t;
 };
 
 }  // namespace
@@ -112,7 +135,7 @@ int main(int argc, char** argv) {
   const cv::Mat near = gc::bench::render_scene({0, 0, false, false, 0.1});
 
   std::vector<Row> rows;
-  auto add = [&](const std::string& n, double ms) { rows.push_back({n, ms}); };
+  auto add = [&](const std::string& n, Timing t) { rows.push_back({n, t}); };
   cv::Mat ref_rgb, typ_rgb;
   cv::cvtColor(ref, ref_rgb, cv::COLOR_RGBA2RGB);
   cv::cvtColor(typical, typ_rgb, cv::COLOR_RGBA2RGB);
@@ -148,7 +171,7 @@ int main(int argc, char** argv) {
   const cv::Mat fr = gc::foreground_mask(ref, {25, 25, 40}, 24, {});
   const cv::Mat fs = gc::foreground_mask(typical, {25, 25, 40}, 24, {});
   add("  part: offset estimate", median_ms([&] { gc::estimate_offset(fr, fs, 32); }, reps));
-  const double ssim_typical = median_ms([&] { gc::ssim_rgb(ref, typical, dev.changed); }, reps);
+  const Timing ssim_typical = median_ms([&] { gc::ssim_rgb(ref, typical, dev.changed); }, reps);
   add("  part: SSIM, changed tiles only", ssim_typical);
   add("  part: FLIP, changed tiles only",
       median_ms([&] { gc::flip_ldr(ref, typical, 67, dev.changed, false); }, reps));
@@ -193,33 +216,41 @@ int main(int argc, char** argv) {
   };
   std::vector<std::vector<std::string>> cmds;
   for (const auto& p : procs) cmds.push_back(p.second);
-  const std::vector<double> proc_ms = process_medians(cmds, proc_reps);
+  const std::vector<Timing> proc_ms = process_medians(cmds, proc_reps);
   for (size_t i = 0; i < procs.size(); ++i) add(procs[i].first, proc_ms[i]);
   std::filesystem::remove_all(dir);
 
   std::printf("800x600 RGBA8, single thread, medians of %d in-process / %d process runs\n", reps,
               proc_reps);
-  std::printf("%-68s %10s %12s\n", "case", "median ms", "x row 1");
-  const double all_typical = rows[0].ms;
+  std::printf("%-68s %10s %10s %12s\n", "case", "median ms", "cpu ms", "x row 1");
+  const double all_typical = rows[0].t.wall;
   for (const Row& r : rows)
-    std::printf("%-68s %10.2f %12.2f\n", r.name.c_str(), r.ms, r.ms / all_typical);
+    std::printf("%-68s %10.2f %10.2f %12.2f\n", r.name.c_str(), r.t.wall, r.t.cpu,
+                r.t.wall / all_typical);
   auto find = [&](const std::string& n) {
     for (const Row& r : rows)
-      if (r.name == n) return r.ms;
-    return 0.0;
+      if (r.name == n) return r.t;
+    return Timing{};
   };
   for (const char* tag : {" [default malloc]", " [heap kept]"}) {
-    const double q = find(std::string("cv::quality::QualitySSIM::compute, typical pair") + tag);
+    const double q =
+        find(std::string("cv::quality::QualitySSIM::compute, typical pair") + tag).wall;
     std::printf("QualitySSIM / glgrade SSIM%s: %.1fx whole frame, %.1fx changed tiles\n", tag,
-                q / find(std::string("glgrade SSIM alone, whole frame") + tag), q / ssim_typical);
+                q / find(std::string("glgrade SSIM alone, whole frame") + tag).wall,
+                q / ssim_typical.wall);
   }
-  std::printf("goal: all metrics <= 15 ms; typical pair %.2f ms, near-match %.2f ms [heap kept]\n",
-              find("glgrade all metrics, typical pair [heap kept]"),
-              find("glgrade all metrics, near-match pair (AA only) [heap kept]"));
+  const Timing typ = find("glgrade all metrics, typical pair [heap kept]"),
+               near_match = find("glgrade all metrics, near-match pair (AA only) [heap kept]");
+  std::printf(
+      "goal: all metrics <= 15 ms; typical pair %.2f ms (cpu %.2f), near-match %.2f ms (cpu "
+      "%.2f) [heap kept]\n",
+      typ.wall, typ.cpu, near_match.wall, near_match.cpu);
   std::printf(
       "goal: process start <= 30 ms; glgrade-compare %.2f ms, glgrade compare %.2f ms on 1x1 "
       "PNGs: %.2fx and %.2fx ImageMagick's compare (%.2f ms); on the pair %.2fx\n",
-      proc_ms[1], proc_ms[2], proc_ms[1] / proc_ms[0], proc_ms[2] / proc_ms[0], proc_ms[0],
-      proc_ms[4] / proc_ms[3]);
+      proc_ms[1].wall, proc_ms[2].wall, proc_ms[1].wall / proc_ms[0].wall,
+      proc_ms[2].wall / proc_ms[0].wall, proc_ms[0].wall, proc_ms[4].wall / proc_ms[3].wall);
+  std::printf("  (cpu: %.2f, %.2f and ImageMagick %.2f ms)\n", proc_ms[1].cpu, proc_ms[2].cpu,
+              proc_ms[0].cpu);
   return 0;
 }
