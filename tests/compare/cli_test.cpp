@@ -10,24 +10,18 @@
 #include "harness/compare/image_io.h"
 #include "png_bytes.h"
 #include "synth.h"
+#include "temp_dir.h"
 
 namespace glgrade::compare {
 namespace {
 
-namespace fs = std::filesystem;
-
-class Cli : public ::testing::Test {
+class Cli : public TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("glgrade-compare-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     save_png(path("ref.png"), synth::frame());
     save_png(path("sub.png"), synth::frame({}, {107, 75}));
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path(name)) << text;
   }
@@ -36,7 +30,6 @@ class Cli : public ::testing::Test {
     err_.str("");
     return run_cli(args, out_, err_);
   }
-  fs::path dir_;
   std::ostringstream out_, err_;
 };
 

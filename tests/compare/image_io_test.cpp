@@ -3,7 +3,6 @@
 #include "harness/compare/image_io.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,24 +11,16 @@
 #include <vector>
 
 #include "png_bytes.h"
+#include "temp_dir.h"
 
 namespace glgrade::compare {
 namespace {
 
-namespace fs = std::filesystem;
 using synth::Bytes;
 using synth::Png;
 
-class ImageIo : public ::testing::Test {
+class ImageIo : public TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("glgrade-image-io-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::string write(const std::string& name, const Bytes& bytes) const {
     std::ofstream(path(name), std::ios::binary)
         .write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
@@ -48,7 +39,6 @@ class ImageIo : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 cv::Vec4b at(const cv::Mat& m, int x, int y) {
