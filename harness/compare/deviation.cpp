@@ -49,6 +49,14 @@ bool found_near(const cv::Mat& img, int x, int y, int r, const uint8_t* px,
 #ifdef __SSE2__
   if (close.vector) {  // four window pixels per test
     const __m128i q = _mm_set1_epi32(int(load(px)));
+    if (r == 1 && y0 == y - 1 && y1 == y + 1 && x0 == x - 1 && x + 3 <= img.cols) {
+      // The default radius away from the edges: three rows of three, one load each.
+      const size_t step = img.step;
+      const uint8_t* p = img.ptr<uint8_t>(y) + 4 * x0;
+      return ((close4(p - step, q, close.vthr) | close4(p, q, close.vthr) |
+               close4(p + step, q, close.vthr)) &
+              7) != 0;
+    }
     for (int yy = y0; yy <= y1; ++yy) {
       const uint8_t* row = img.ptr<uint8_t>(yy);
       int xx = x0;
