@@ -1,8 +1,23 @@
 #include "harness/compare/evidence.h"
 
+#include <algorithm>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 
 namespace glgrade::compare {
+namespace {
+
+// cv::Mat(size, CV_8UC4, Scalar) fills a 4-channel image through a generic per-element path:
+// ~5 ms for the 2408x620 side-by-side canvas, against ~0.2 ms for this.
+cv::Mat filled(cv::Size size, const cv::Vec4b& colour) {
+  cv::Mat m(size, CV_8UC4);
+  uint32_t word;
+  std::memcpy(&word, colour.val, 4);
+  for (int y = 0; y < m.rows; ++y) std::fill_n(m.ptr<uint32_t>(y), m.cols, word);
+  return m;
+}
+
+}  // namespace
 
 cv::Mat render_diff(const cv::Mat& ref, const cv::Mat& error, const cv::Mat& fg_ref,
                     const cv::Mat& fg_sub) {
@@ -50,7 +65,7 @@ cv::Mat render_side_by_side(const cv::Mat& ref, const cv::Mat& sub, const cv::Ma
     height = std::max(height, p.rows);
   }
   if (count == 0) return {};
-  cv::Mat out(height + kCaption, width, CV_8UC4, cv::Scalar(96, 96, 96, 255));
+  cv::Mat out = filled({width, height + kCaption}, {96, 96, 96, 255});
   int x = 0;
   for (int i = 0; i < 3; ++i) {
     const cv::Mat& p = panels[i];
