@@ -1,5 +1,8 @@
 // The comparison: a pure function from (reference, submitted, settings) to figures, a status,
-// findings that say what kind of difference it is, and evidence images.
+// findings that say what kind of difference it is, and evidence images. Frames are read and
+// evidence written by image_io.h / evidence_io.h. At run time the compare library needs
+// libopencv_core, libopencv_imgproc, libpng16 and zlib (and what Debian links those against);
+// no image codec library (see image_io.h).
 #pragma once
 
 #include <array>
