@@ -124,16 +124,37 @@ cv::Mat unshift(const cv::Mat& image, int dx, int dy, const cv::Scalar& fill) {
 
 namespace {
 
-// Bytes that differ between a and b, and non-zero bytes of a; plain loops that vectorise.
+// Bytes that differ between a and b, and non-zero bytes of a. Sixteen bytes per SSE2 step,
+// summed by psadbw: the plain loops vectorise with 32-bit counters, a quarter of the lanes.
 int count_different(const uint8_t* a, const uint8_t* b, int n) {
-  int c = 0;
-  for (int i = 0; i < n; ++i) c += a[i] != b[i];
+  int c = 0, i = 0;
+#ifdef __SSE2__
+  const __m128i one = _mm_set1_epi8(1);
+  __m128i sum = _mm_setzero_si128();
+  for (; i + 16 <= n; i += 16) {
+    const __m128i eq = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i)),
+                                      _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + i)));
+    sum = _mm_add_epi64(sum, _mm_sad_epu8(_mm_andnot_si128(eq, one), _mm_setzero_si128()));
+  }
+  c = _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_unpackhi_epi64(sum, sum));
+#endif
+  for (; i < n; ++i) c += a[i] != b[i];
   return c;
 }
 
 int count_set(const uint8_t* a, int n) {
-  int c = 0;
-  for (int i = 0; i < n; ++i) c += a[i] != 0;
+  int c = 0, i = 0;
+#ifdef __SSE2__
+  const __m128i one = _mm_set1_epi8(1);
+  __m128i sum = _mm_setzero_si128();
+  for (; i + 16 <= n; i += 16) {
+    const __m128i zero = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i)),
+                                        _mm_setzero_si128());
+    sum = _mm_add_epi64(sum, _mm_sad_epu8(_mm_andnot_si128(zero, one), _mm_setzero_si128()));
+  }
+  c = _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_unpackhi_epi64(sum, sum));
+#endif
+  for (; i < n; ++i) c += a[i] != 0;
   return c;
 }
 
