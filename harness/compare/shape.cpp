@@ -11,6 +11,27 @@
 #include <vector>
 
 namespace glgrade::compare {
+namespace {
+
+#ifdef __SSE2__
+// 1 in each byte of v that is not zero, else 0; and those bytes summed into the two 64-bit
+// lanes of acc (psadbw): the counting loops below take sixteen bytes per step, where GCC's
+// own vectorisation of `c += a[i] != 0` uses 32-bit counters, a quarter of the lanes.
+inline __m128i ones_where_set(__m128i v) {
+  return _mm_andnot_si128(_mm_cmpeq_epi8(v, _mm_setzero_si128()), _mm_set1_epi8(1));
+}
+inline __m128i add_bytes(__m128i acc, __m128i ones) {
+  return _mm_add_epi64(acc, _mm_sad_epu8(ones, _mm_setzero_si128()));
+}
+inline int64_t total(__m128i acc) {
+  return _mm_cvtsi128_si64(acc) + _mm_cvtsi128_si64(_mm_unpackhi_epi64(acc, acc));
+}
+inline __m128i load16(const uint8_t* p) {
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+}
+#endif
+
+}  // namespace
 
 std::array<int, 3> detect_background(const cv::Mat& rgba) {
   if (rgba.empty()) return {0, 0, 0};
@@ -92,13 +113,21 @@ double iou(const cv::Mat& a, const cv::Mat& b) {
   int64_t both = 0, any = 0;
   for (int y = 0; y < a.rows; ++y) {
     const uint8_t *p = a.ptr<uint8_t>(y), *q = b.ptr<uint8_t>(y);
-    int row_both = 0, row_any = 0;
-    for (int x = 0; x < a.cols; ++x) {
-      row_both += (p[x] & q[x]) != 0;
-      row_any += (p[x] | q[x]) != 0;
+    int x = 0;
+#ifdef __SSE2__
+    __m128i vb = _mm_setzero_si128(), va = _mm_setzero_si128();
+    for (; x + 16 <= a.cols; x += 16) {
+      const __m128i u = load16(p + x), v = load16(q + x);
+      vb = add_bytes(vb, ones_where_set(_mm_and_si128(u, v)));
+      va = add_bytes(va, ones_where_set(_mm_or_si128(u, v)));
     }
-    both += row_both;
-    any += row_any;
+    both += total(vb);
+    any += total(va);
+#endif
+    for (; x < a.cols; ++x) {
+      both += (p[x] & q[x]) != 0;
+      any += (p[x] | q[x]) != 0;
+    }
   }
   return any == 0 ? 1.0 : double(both) / double(any);
 }
@@ -124,38 +153,32 @@ cv::Mat unshift(const cv::Mat& image, int dx, int dy, const cv::Scalar& fill) {
 
 namespace {
 
-// Bytes that differ between a and b, and non-zero bytes of a. Sixteen bytes per SSE2 step,
-// summed by psadbw: the plain loops vectorise with 32-bit counters, a quarter of the lanes.
+// Bytes that differ between a and b, and non-zero bytes of a.
 int count_different(const uint8_t* a, const uint8_t* b, int n) {
-  int c = 0, i = 0;
+  int64_t c = 0;
+  int i = 0;
 #ifdef __SSE2__
-  const __m128i one = _mm_set1_epi8(1);
   __m128i sum = _mm_setzero_si128();
   for (; i + 16 <= n; i += 16) {
-    const __m128i eq = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i)),
-                                      _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + i)));
-    sum = _mm_add_epi64(sum, _mm_sad_epu8(_mm_andnot_si128(eq, one), _mm_setzero_si128()));
+    const __m128i eq = _mm_cmpeq_epi8(load16(a + i), load16(b + i));
+    sum = add_bytes(sum, _mm_andnot_si128(eq, _mm_set1_epi8(1)));
   }
-  c = _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_unpackhi_epi64(sum, sum));
+  c = total(sum);
 #endif
   for (; i < n; ++i) c += a[i] != b[i];
-  return c;
+  return int(c);
 }
 
 int count_set(const uint8_t* a, int n) {
-  int c = 0, i = 0;
+  int64_t c = 0;
+  int i = 0;
 #ifdef __SSE2__
-  const __m128i one = _mm_set1_epi8(1);
   __m128i sum = _mm_setzero_si128();
-  for (; i + 16 <= n; i += 16) {
-    const __m128i zero = _mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(a + i)),
-                                        _mm_setzero_si128());
-    sum = _mm_add_epi64(sum, _mm_sad_epu8(_mm_andnot_si128(zero, one), _mm_setzero_si128()));
-  }
-  c = _mm_cvtsi128_si32(sum) + _mm_cvtsi128_si32(_mm_unpackhi_epi64(sum, sum));
+  for (; i + 16 <= n; i += 16) sum = add_bytes(sum, ones_where_set(load16(a + i)));
+  c = total(sum);
 #endif
   for (; i < n; ++i) c += a[i] != 0;
-  return c;
+  return int(c);
 }
 
 // Pixels where fg_ref(p) != fg_sub(p + d), counted over the union of both foregrounds.
