@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "harness/compare/filter.h"
 #include "harness/compare/flip_pixel.h"
 #include "harness/compare/tiles.h"
 
@@ -49,8 +50,17 @@ bool have_avx2() {
 #endif
 }
 
+bool have_avx512() {
+#ifdef GLGRADE_FLIP_AVX2
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f");
+#else
+  return false;
+#endif
+}
+
 FlipRow pick_flip_row() {
-  return have_avx2() ? flip_row_avx2 : flip_row_baseline;
+  return have_avx512() ? flip_row_avx512 : have_avx2() ? flip_row_avx2 : flip_row_baseline;
 }
 
 using YcxczRow = void (*)(const uint8_t*, int, const float*, float*, float*, float*);
@@ -152,13 +162,12 @@ Planes to_ycxcz(const cv::Mat& rgba, const std::array<float, 256>& lut) {
 }
 
 // One-dimensional passes over a region of interest. OpenCV reads a ROI's neighbours from the
-// parent matrix, so the replicate border applies only where the parent (the span grown by the
-// margin, clamped to the image) ends at the image's edge: each output pixel sees exactly the
-// neighbourhood the whole-frame filter would, and only the wanted pixels are computed.
+// parent matrix, and so does filter_pass, so the replicate border applies only where the parent
+// (the span grown by the margin, clamped to the image) ends at the image's edge: each output
+// pixel sees exactly the neighbourhood the whole-frame filter would, and only the wanted pixels
+// are computed.
 cv::Mat hpass(const cv::Mat& plane, const cv::Rect& roi, const cv::Mat& row_kernel) {
-  cv::Mat out;
-  cv::filter2D(plane(roi), out, CV_32F, row_kernel, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-  return out;
+  return filter_pass(plane, roi, row_kernel, cv::BORDER_REPLICATE);
 }
 
 cv::Mat vpass(const cv::Mat& plane, const cv::Rect& roi, const cv::Mat& col_kernel) {
@@ -174,25 +183,35 @@ struct Filtered {
 Filtered filter_span(const Planes& p, const Kernels& k, const cv::Rect& cols,
                      const cv::Rect& rows) {
   Filtered f;
-  auto csf = [&](const cv::Mat& plane, int c) {
+  // A channel's CSF terms' horizontal passes read the plane once (filter_passes); `extra` are
+  // more horizontal kernels over the same plane, whose passes are returned.
+  auto csf = [&](const cv::Mat& plane, int c, std::vector<cv::Mat> extra = {}) {
     const auto& terms = k.colour[c];
-    cv::Mat out = vpass(hpass(plane, cols, terms[0].row), rows, terms[0].col);
-    for (size_t t = 1; t < terms.size(); ++t)
-      out += vpass(hpass(plane, cols, terms[t].row), rows, terms[t].col);
-    return out;
+    std::vector<cv::Mat> kernels;
+    for (const auto& t : terms) kernels.push_back(t.row);
+    kernels.insert(kernels.end(), extra.begin(), extra.end());
+    std::vector<cv::Mat> h = filter_passes(plane, cols, kernels, cv::BORDER_REPLICATE);
+    cv::Mat out = vpass(h[0], rows, terms[0].col);
+    for (size_t t = 1; t < terms.size(); ++t) out += vpass(h[t], rows, terms[t].col);
+    h.erase(h.begin(), h.begin() + terms.size());
+    return std::pair{out, h};
   };
-  f.y = csf(p.y, 0);
-  f.cx = csf(p.cx, 1);
-  f.cz = csf(p.cz, 2);
   // The detectors' positive and negative weights cancel, so filtering Y instead of
-  // (Y + 16) / 116 and folding 1/116 into the column kernels gives the same responses; the
-  // Gaussian's horizontal pass is shared by the y responses.
-  const cv::Mat hg = hpass(p.y, cols, k.gauss_row), he = hpass(p.y, cols, k.edge_row),
-                hp = hpass(p.y, cols, k.point_row);
+  // (Y + 16) / 116 and folding 1/116 into the column kernels gives the same responses. Y's
+  // CSF (one term) and the three detectors' horizontal passes read Y together, and the
+  // Gaussian's horizontal pass is shared by the y responses, whose vertical passes read it
+  // together.
+  auto [y, detect] = csf(p.y, 0, {k.gauss_row, k.edge_row, k.point_row});
+  f.y = y;
+  f.cx = csf(p.cx, 1).first;
+  f.cz = csf(p.cz, 2).first;
+  const cv::Mat &hg = detect[0], &he = detect[1], &hp = detect[2];
   f.ex = vpass(he, rows, k.gauss_col);
-  f.ey = vpass(hg, rows, k.edge_col);
   f.px = vpass(hp, rows, k.gauss_col);
-  f.py = vpass(hg, rows, k.point_col);
+  std::vector<cv::Mat> gy =
+      filter_passes(hg, rows, {k.edge_col, k.point_col}, cv::BORDER_REPLICATE);
+  f.ey = gy[0];
+  f.py = gy[1];
   return f;
 }
 

@@ -8,25 +8,20 @@
 #include <sstream>
 
 #include "harness/compare/image_io.h"
+#include "png_bytes.h"
 #include "synth.h"
+#include "temp_dir.h"
 
 namespace glgrade::compare {
 namespace {
 
-namespace fs = std::filesystem;
-
-class Cli : public ::testing::Test {
+class Cli : public TempDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("glgrade-compare-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
+    TempDirTest::SetUp();
     save_png(path("ref.png"), synth::frame());
     save_png(path("sub.png"), synth::frame({}, {107, 75}));
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
   void write(const std::string& name, const std::string& text) const {
     std::ofstream(path(name)) << text;
   }
@@ -35,7 +30,6 @@ class Cli : public ::testing::Test {
     err_.str("");
     return run_cli(args, out_, err_);
   }
-  fs::path dir_;
   std::ostringstream out_, err_;
 };
 
@@ -78,6 +72,16 @@ TEST_F(Cli, UnreadablePngIsExitTwo) {
   write("broken.png", "\x89PNG\r\n\x1a\n not really");
   EXPECT_EQ(run({path("ref.png"), path("broken.png")}), 2);
   EXPECT_NE(err_.str().find("broken.png"), std::string::npos);
+}
+
+TEST_F(Cli, HugePngHeaderIsExitTwoNamingTheFileNotAnAllocationFailure) {
+  const synth::Bytes huge = synth::Png{100000, 100000}.bytes();
+  write("huge.png", std::string(huge.begin(), huge.end()));
+  EXPECT_EQ(run({path("ref.png"), path("huge.png")}), 2);
+  EXPECT_NE(err_.str().find("'" + path("huge.png") + "' is 100000x100000"), std::string::npos)
+      << err_.str();
+  EXPECT_EQ(err_.str().find("allocate"), std::string::npos) << err_.str();
+  EXPECT_TRUE(out_.str().empty());
 }
 
 TEST_F(Cli, BadSettingsAreExitTwoNamingTheKey) {
