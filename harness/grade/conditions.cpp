@@ -241,6 +241,24 @@ std::string sizes_text(const std::vector<int>& sizes) {
   return "[" + s + "]";
 }
 
+// "6 faces [4, 4, 4, 4, 4, 4], 5 outward, 1 inward".
+Text face_set_text(const json& f) {
+  const std::string n = std::to_string(f["faces"].get<int>());
+  const std::string sizes = sizes_text(f["face_sizes"].get<std::vector<int>>());
+  Text t{n + " fețe " + sizes, n + " faces " + sizes};
+  if (f["outward"].is_number() && f["inward"].is_number()) {
+    const std::string out = std::to_string(f["outward"].get<int>());
+    const std::string in = std::to_string(f["inward"].get<int>());
+    t.ro += ", " + out + " spre exterior, " + in + " spre interior";
+    t.en += ", " + out + " outward, " + in + " inward";
+  }
+  return t;
+}
+
+bool count_matches(const std::optional<int>& want, const json& got) {
+  return !want || (got.is_number() && got.get<int>() == *want);
+}
+
 ConditionResult face_set(const Condition& c, const TraceView& v) {
   ConditionResult r;
   json seen = json::array();
@@ -250,8 +268,10 @@ ConditionResult face_set(const Condition& c, const TraceView& v) {
       std::vector<int> sizes = ifs.value("face_sizes", std::vector<int>{});
       std::sort(sizes.begin(), sizes.end());
       const int faces = ifs.value("faces", 0);
-      seen.push_back({{"faces", faces}, {"face_sizes", sizes}});
-      if ((!c.faces || *c.faces == faces) && (c.face_sizes.empty() || c.face_sizes == sizes))
+      const json out = ifs.value("outward_faces", json()), in = ifs.value("inward_faces", json());
+      seen.push_back({{"faces", faces}, {"face_sizes", sizes}, {"outward", out}, {"inward", in}});
+      if ((!c.faces || *c.faces == faces) && (c.face_sizes.empty() || c.face_sizes == sizes) &&
+          count_matches(c.outward_faces, out) && count_matches(c.inward_faces, in))
         r.holds = true;
     }
     break;  // a scene is the same in every scenario
@@ -263,16 +283,20 @@ ConditionResult face_set(const Condition& c, const TraceView& v) {
     want += " with " + sizes_text(c.face_sizes) + " vertices";
     want_ro += " cu " + sizes_text(c.face_sizes) + " vârfuri";
   }
-  std::string got, got_ro;
-  for (const json& f : seen) {
-    got += (got.empty() ? "" : "; ") + std::to_string(f["faces"].get<int>()) + " faces " +
-           sizes_text(f["face_sizes"].get<std::vector<int>>());
-    got_ro += (got_ro.empty() ? "" : "; ") + std::to_string(f["faces"].get<int>()) + " fețe " +
-              sizes_text(f["face_sizes"].get<std::vector<int>>());
+  if (c.outward_faces) {
+    want += ", " + std::to_string(*c.outward_faces) + " of them outward";
+    want_ro += ", dintre care " + std::to_string(*c.outward_faces) + " spre exterior";
   }
-  if (seen.empty()) got = "none", got_ro = "niciunul";
-  r.observed = {"IndexedFaceSet cu " + want_ro + (r.holds ? "" : ": scena are " + got_ro),
-                "IndexedFaceSet of " + want + (r.holds ? "" : ": the scene has " + got)};
+  if (c.inward_faces) {
+    want += (c.outward_faces ? ", " : ", of them ") + std::to_string(*c.inward_faces) + " inward";
+    want_ro += (c.outward_faces ? ", " : ", dintre care ") + std::to_string(*c.inward_faces) +
+               " spre interior";
+  }
+  Text got;
+  for (const json& f : seen) got = Text::join(got, face_set_text(f), "; ");
+  if (seen.empty()) got = {"niciunul", "none"};
+  r.observed = {"IndexedFaceSet cu " + want_ro + (r.holds ? "" : ": scena are " + got.ro),
+                "IndexedFaceSet of " + want + (r.holds ? "" : ": the scene has " + got.en)};
   return r;
 }
 
@@ -361,12 +385,15 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       allowed.insert({"min", "max"});
       break;
     case K::face_set:
-      v.expect_keys({"faces", "face_sizes"});
+      v.expect_keys({"faces", "face_sizes", "outward_faces", "inward_faces"});
       if (auto f = v.get("faces")) c.faces = f->integer(1, 1 << 20);
+      if (auto f = v.get("outward_faces")) c.outward_faces = f->integer(0, 1 << 20);
+      if (auto f = v.get("inward_faces")) c.inward_faces = f->integer(0, 1 << 20);
       if (auto sz = v.get("face_sizes"))
         for (const Node& x : sz->items()) c.face_sizes.push_back(x.integer(3, 1 << 20));
       std::sort(c.face_sizes.begin(), c.face_sizes.end());
-      if (!c.faces && c.face_sizes.empty()) v.fail("give faces and/or face_sizes");
+      if (!c.faces && c.face_sizes.empty() && !c.outward_faces && !c.inward_faces)
+        v.fail("give faces, face_sizes, outward_faces and/or inward_faces");
       if (c.faces && !c.face_sizes.empty() && *c.faces != static_cast<int>(c.face_sizes.size()))
         v.fail("faces differs from the number of face_sizes");
       break;

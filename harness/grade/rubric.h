@@ -36,7 +36,8 @@ struct Condition {
     window,       // key of run.json window.display_mode ("depth", "double"), one of `values`
     no_gl_error,  // the GL error flag at `at` is GL_NO_ERROR
     nodes,        // VRML: names: node types; count in the scene summed, in [min, max]
-    face_set,     // VRML: some IndexedFaceSet has `faces` faces (of `face_sizes`, in any order)
+    face_set,     // VRML: some IndexedFaceSet has `faces` faces (of `face_sizes`, in any order,
+                  // `outward_faces` / `inward_faces` of them turned that way)
     any_of,
     all_of,
     none_of,
@@ -51,6 +52,8 @@ struct Condition {
   std::vector<Condition> children;      // any_of / all_of / none_of
   std::optional<int> faces;             // face_set
   std::vector<int> face_sizes;          // face_set, sorted
+  std::optional<int> outward_faces;     // face_set
+  std::optional<int> inward_faces;      // face_set
   std::string at;                       // capture whose trace/state is read ("" = end of the run)
   std::string where;                    // key path in the rubric, for messages
 };

@@ -1,15 +1,18 @@
 #include "summary.h"
 
+#include <Inventor/SbVec3f.h>
 #include <Inventor/SoType.h>
 #include <Inventor/VRMLnodes/SoVRMLCoordinate.h>
 #include <Inventor/VRMLnodes/SoVRMLIndexedFaceSet.h>
 #include <Inventor/fields/SoField.h>
 #include <Inventor/fields/SoMFNode.h>
+#include <Inventor/fields/SoMFVec3f.h>
 #include <Inventor/fields/SoSFNode.h>
 #include <Inventor/lists/SoFieldList.h>
 #include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoIndexedFaceSet.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <string>
@@ -56,6 +59,55 @@ std::vector<SoNode*> references(SoNode* node) {
   return out;
 }
 
+// Which way each face turns, for lab 1's lesson that vertex order decides the front of a
+// polygon: a face is outward when its normal (Newell's, from the vertex order, flipped for
+// ccw FALSE) points away from the centre of the face set's vertices, inward when it points
+// towards it. For a convex solid (the cube, the pyramid, the prism) inward faces are those seen
+// from behind, culled when the node is solid. A twisted or flat face (no area), or one whose
+// plane passes through the centre, is neither.
+struct Orientation {
+  int outward = 0, inward = 0;
+};
+
+Orientation orientation(const SoMFInt32& coord_index, const SoMFVec3f& point, bool ccw) {
+  std::vector<std::vector<SbVec3f>> faces(1);
+  SbVec3f centre(0, 0, 0);
+  std::set<int32_t> used;
+  for (int i = 0; i < coord_index.getNum(); ++i) {
+    const int32_t v = coord_index[i];
+    if (v < 0) {
+      if (!faces.back().empty()) faces.emplace_back();
+    } else if (v < point.getNum()) {
+      faces.back().push_back(point[v]);
+      if (used.insert(v).second) centre += point[v];
+    }
+  }
+  Orientation o;
+  if (used.empty()) return o;
+  centre /= static_cast<float>(used.size());
+  for (const std::vector<SbVec3f>& f : faces) {
+    if (f.size() < 3) continue;
+    SbVec3f n(0, 0, 0), mid(0, 0, 0);
+    float longest = 0;
+    for (size_t k = 0; k < f.size(); ++k) {
+      const SbVec3f &a = f[k], &b = f[(k + 1) % f.size()];
+      n += SbVec3f((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]),
+                   (a[0] - b[0]) * (a[1] + b[1]));
+      mid += a;
+      longest = std::max(longest, (b - a).sqrLength());
+    }
+    mid /= static_cast<float>(f.size());
+    if (!ccw) n = -n;
+    const SbVec3f out = mid - centre;
+    // |n| is twice the area: below 2 % of the longest edge squared the face has no real area.
+    if (n.length() < 0.02f * longest || out.length() == 0) continue;
+    const float cosine = n.dot(out) / (n.length() * out.length());
+    if (cosine > 0.05f) ++o.outward;
+    if (cosine < -0.05f) ++o.inward;
+  }
+  return o;
+}
+
 json face_set(SoNode* node, const SoMFInt32& coord_index, const json& points) {
   json j;
   j["def"] = node->getName().getLength() ? json(node->getName().getString()) : json(nullptr);
@@ -94,6 +146,13 @@ json describe_face_set(SoNode* node) {
     if (coord && coord->isOfType(SoVRMLCoordinate::getClassTypeId()))
       points = static_cast<SoVRMLCoordinate*>(coord)->point.getNum();
     json j = face_set(node, ifs->coordIndex, points);
+    j["outward_faces"] = j["inward_faces"] = nullptr;
+    if (coord && coord->isOfType(SoVRMLCoordinate::getClassTypeId())) {
+      const Orientation o = orientation(
+          ifs->coordIndex, static_cast<SoVRMLCoordinate*>(coord)->point, ifs->ccw.getValue());
+      j["outward_faces"] = o.outward;
+      j["inward_faces"] = o.inward;
+    }
     j["ccw"] = static_cast<bool>(ifs->ccw.getValue());
     j["solid"] = static_cast<bool>(ifs->solid.getValue());
     j["convex"] = static_cast<bool>(ifs->convex.getValue());
@@ -102,7 +161,9 @@ json describe_face_set(SoNode* node) {
     return j;
   }
   auto* ifs = static_cast<SoIndexedFaceSet*>(node);
-  return face_set(node, ifs->coordIndex, nullptr);  // VRML 1.0: coordinates live in the state
+  json j = face_set(node, ifs->coordIndex, nullptr);  // VRML 1.0: coordinates live in the state
+  j["outward_faces"] = j["inward_faces"] = nullptr;
+  return j;
 }
 
 struct Walk {

@@ -36,6 +36,62 @@ Shape { geometry IndexedFaceSet {
   EXPECT_EQ(ifs["points"], 5);
   EXPECT_EQ(ifs["solid"], true);
   EXPECT_EQ(ifs["ccw"], true);
+  EXPECT_EQ(ifs["outward_faces"], 5);
+  EXPECT_EQ(ifs["inward_faces"], 0);
+}
+
+// Lab 1, application 1: the order of a face's vertices decides which side is its front.
+constexpr const char* kCubePoints =
+    "coord Coordinate { point [ -1 1 1, 1 1 1, 1 1 -1, -1 1 -1, -1 -1 1, 1 -1 1, 1 -1 -1, "
+    "-1 -1 -1 ] }\n";
+
+nlohmann::json cube_face_set(const std::string& coord_index, const std::string& extra = "") {
+  auto t = trace_of(std::string("#VRML V2.0 utf8\nShape { geometry IndexedFaceSet {\n") +
+                    kCubePoints + "coordIndex [ " + coord_index + " ]\n" + extra + "} }\n");
+  return t["indexed_face_sets"][0];
+}
+
+TEST(VrmlTrace, CubeOfTheManualHasEveryFaceOutward) {
+  auto ifs = cube_face_set("0 1 2 3 -1 7 6 5 4 -1 0 4 5 1 -1 1 5 6 2 -1 2 6 7 3 -1 3 7 4 0");
+  EXPECT_EQ(ifs["outward_faces"], 6);
+  EXPECT_EQ(ifs["inward_faces"], 0);
+}
+
+TEST(VrmlTrace, OneFaceListedBackwardsTurnsInward) {
+  auto ifs = cube_face_set("3 2 1 0 -1 7 6 5 4 -1 0 4 5 1 -1 1 5 6 2 -1 2 6 7 3 -1 3 7 4 0");
+  EXPECT_EQ(ifs["outward_faces"], 5);
+  EXPECT_EQ(ifs["inward_faces"], 1);
+}
+
+TEST(VrmlTrace, StartingAFaceAtAnotherVertexKeepsItsSide) {
+  auto ifs = cube_face_set("1 2 3 0 -1 7 6 5 4 -1 0 4 5 1 -1 1 5 6 2 -1 2 6 7 3 -1 3 7 4 0");
+  EXPECT_EQ(ifs["outward_faces"], 6);
+  EXPECT_EQ(ifs["inward_faces"], 0);
+}
+
+TEST(VrmlTrace, CcwFalseTurnsEveryFace) {
+  auto ifs = cube_face_set("0 1 2 3 -1 7 6 5 4 -1 0 4 5 1 -1 1 5 6 2 -1 2 6 7 3 -1 3 7 4 0",
+                           "ccw FALSE\n");
+  EXPECT_EQ(ifs["outward_faces"], 0);
+  EXPECT_EQ(ifs["inward_faces"], 6);
+}
+
+TEST(VrmlTrace, TwistedFaceIsNeitherOutwardNorInward) {
+  // 0 2 1 3 crosses itself: a bow tie with no area.
+  auto ifs = cube_face_set("0 2 1 3 -1 7 6 5 4 -1 0 4 5 1 -1 1 5 6 2 -1 2 6 7 3 -1 3 7 4 0");
+  EXPECT_EQ(ifs["faces"], 6);
+  EXPECT_EQ(ifs["outward_faces"], 5);
+  EXPECT_EQ(ifs["inward_faces"], 0);
+}
+
+TEST(VrmlTrace, FacesOfVrml1HaveNoOrientation) {
+  auto t = trace_of(
+      "#VRML V1.0 ascii\nSeparator { Coordinate3 { point [ 0 0 0, 1 0 0, 0 1 0 ] }\n"
+      "IndexedFaceSet { coordIndex [ 0, 1, 2, -1 ] } }\n");
+  auto ifs = t["indexed_face_sets"][0];
+  EXPECT_EQ(ifs["faces"], 1);
+  EXPECT_TRUE(ifs["outward_faces"].is_null());
+  EXPECT_TRUE(ifs["inward_faces"].is_null());
 }
 
 TEST(VrmlTrace, TriangularPrismHasFiveFacesAndSixVertices) {
