@@ -300,6 +300,105 @@ ConditionResult face_set(const Condition& c, const TraceView& v) {
   return r;
 }
 
+const std::set<std::string> kQuadrics = {"gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"};
+
+bool quadric_matches(const Condition& c, const json& q) {
+  const std::string call = q.value("call", "");
+  if (std::find(c.names.begin(), c.names.end(), call) == c.names.end()) return false;
+  const int slices = q.value("slices", 0);
+  if (slices < c.min_slices || slices > c.max_slices) return false;
+  if (!c.radii.empty()) {
+    const double base = q.value("base", 0.0), top = q.value("top", 0.0);
+    const bool zero = base == 0 || top == 0;
+    if (c.radii == "equal" && !(base == top && base != 0)) return false;
+    if (c.radii == "one_zero" && !(zero && base != top)) return false;
+    if (c.radii == "different" && !(!zero && base != top)) return false;
+  }
+  if (c.inner == "zero" && q.value("inner", 0.0) != 0) return false;
+  if (c.inner == "positive" && !(q.value("inner", 0.0) > 0)) return false;
+  return true;
+}
+
+// "gluCylinder(35, 35, 50, slices 6)": the shape arguments as the student wrote them.
+std::string quadric_text(const json& q) {
+  auto n = [&](const char* k) { return num(q.value(k, 0.0), Lang::en); };
+  const std::string call = q.value("call", "?");
+  std::string args;
+  if (call == "gluSphere") args = n("radius");
+  if (call == "gluCylinder") args = n("base") + ", " + n("top") + ", " + n("height");
+  if (call == "gluDisk" || call == "gluPartialDisk") args = n("inner") + ", " + n("outer");
+  args += ", slices " + std::to_string(q.value("slices", 0));
+  if (call == "gluPartialDisk") args += ", " + n("start") + "°+" + n("sweep") + "°";
+  return "`" + call + "(" + args + ")`";
+}
+
+Text quadric_shape(const Condition& c) {
+  Text t{list(c.names, " / "), list(c.names, " / ")};
+  if (c.min_slices == c.max_slices) {
+    t.ro += " cu slices = " + std::to_string(c.min_slices);
+    t.en += " with slices = " + std::to_string(c.min_slices);
+  } else if (c.min_slices > 0 || c.max_slices < (1 << 30)) {
+    const std::string lo = std::to_string(c.min_slices), hi = std::to_string(c.max_slices);
+    t.ro += c.max_slices < (1 << 30) ? " cu slices între " + lo + " și " + hi
+                                     : " cu slices de cel puțin " + lo;
+    t.en += c.max_slices < (1 << 30) ? " with slices " + lo + " to " + hi
+                                     : " with at least " + lo + " slices";
+  }
+  if (c.radii == "equal") t.ro += ", raze egale", t.en += ", equal radii";
+  if (c.radii == "one_zero") t.ro += ", o rază 0", t.en += ", one radius 0";
+  if (c.radii == "different") t.ro += ", raze diferite, nenule", t.en += ", different non-zero radii";
+  if (c.inner == "zero") t.ro += ", raza interioară 0", t.en += ", inner radius 0";
+  if (c.inner == "positive") t.ro += ", raza interioară > 0", t.en += ", inner radius > 0";
+  return t;
+}
+
+ConditionResult quadric(const Condition& c, const TraceView& v) {
+  auto matching = [&](const json& trace, std::vector<std::string>* drawn) {
+    long long n = 0;
+    for (const json& q : trace.value("quadrics", json::array())) {
+      if (quadric_matches(c, q)) n += q.value("count", 0LL);
+      if (drawn && drawn->size() < 16) drawn->push_back(quadric_text(q));
+    }
+    return n;
+  };
+  long long n = 0;
+  std::vector<std::string> drawn;
+  if (!c.at.empty()) {
+    const json* cap = capture_entry(v, c.at);
+    if (cap && cap->contains("trace")) n = matching((*cap)["trace"], &drawn);
+  } else {
+    for (const json* r : v.runs)
+      if (r && r->contains("trace")) {
+        std::vector<std::string> d;
+        const long long k = matching((*r)["trace"], &d);
+        if (k >= n) n = k, drawn = d;
+      }
+  }
+  ConditionResult r;
+  r.figure = n;
+  r.holds = n >= c.min && (!c.max || n <= *c.max);
+  const Text shape = quadric_shape(c), t = times(n);
+  r.observed = {shape.ro + ": apelat(ă) " + t.ro, shape.en + ": called " + t.en};
+  if (n == 0) r.observed = {shape.ro + ": nu este apelat(ă) niciodată", shape.en + ": never called"};
+  if (!r.holds && n > 0 && n < c.min)
+    r.observed = r.observed + Text{"(cel puțin " + std::to_string(c.min) + " așteptat)",
+                                   "(at least " + std::to_string(c.min) + " expected)"};
+  if (!r.holds && c.max && n > *c.max)
+    r.observed = r.observed + Text{"(cel mult " + std::to_string(*c.max) + " așteptat)",
+                                   "(at most " + std::to_string(*c.max) + " expected)"};
+  r.observed = r.observed + at_suffix(c.at);
+  if (!r.holds) {
+    std::string calls;
+    for (const std::string& d : drawn) calls += (calls.empty() ? "" : ", ") + d;
+    r.observed = drawn.empty()
+                     ? Text::join(r.observed, {"programul nu desenează nicio cvadrică GLU",
+                                               "the program draws no GLU quadric"}, "; ")
+                     : Text::join(r.observed, {"programul desenează " + calls,
+                                               "the program draws " + calls}, "; ");
+  }
+  return r;
+}
+
 ConditionResult no_error(const Condition& c, const TraceView& v) {
   ConditionResult r;
   const json* cap = capture_entry(v, c.at);
@@ -324,7 +423,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       {"called", K::called},     {"begin_mode", K::begin_mode}, {"cleared", K::cleared},
       {"enabled", K::enabled},   {"disabled", K::disabled},     {"state", K::state},
       {"window", K::window},     {"no_gl_error", K::no_gl_error}, {"any_of", K::any_of},
-      {"nodes", K::nodes},       {"face_set", K::face_set},
+      {"nodes", K::nodes},       {"face_set", K::face_set},     {"quadric", K::quadric},
       {"all_of", K::all_of},     {"none_of", K::none_of}};
   Condition c;
   c.where = n.path();
@@ -337,7 +436,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
     }
   if (key.empty())
     n.fail("a condition names one of called, begin_mode, cleared, enabled, disabled, state, "
-           "window, no_gl_error, nodes, face_set, any_of, all_of, none_of");
+           "window, no_gl_error, nodes, face_set, quadric, any_of, all_of, none_of");
   std::set<std::string> allowed = {key, "at"};
   c.at = n.has("at") ? n["at"].id() : default_at;
   const Node v = n[key.c_str()];
@@ -397,6 +496,34 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       if (c.faces && !c.face_sizes.empty() && *c.faces != static_cast<int>(c.face_sizes.size()))
         v.fail("faces differs from the number of face_sizes");
       break;
+    case K::quadric: {
+      c.names = names_of(v, "GLU quadric call (gluSphere, gluCylinder, gluDisk, gluPartialDisk)",
+                         [](const std::string& s) { return kQuadrics.count(s) > 0; });
+      allowed.insert({"min", "max", "slices", "min_slices", "max_slices", "radii", "inner"});
+      if (n.has("slices") && (n.has("min_slices") || n.has("max_slices")))
+        n.fail("give \"slices\" or \"min_slices\"/\"max_slices\", not both");
+      if (n.has("slices")) c.min_slices = c.max_slices = n["slices"].integer(1, 1 << 20);
+      if (n.has("min_slices")) c.min_slices = n["min_slices"].integer(1, 1 << 20);
+      if (n.has("max_slices")) c.max_slices = n["max_slices"].integer(1, 1 << 20);
+      if (c.max_slices < c.min_slices) n.fail("max_slices is below min_slices");
+      const bool cylinders = std::all_of(c.names.begin(), c.names.end(),
+                                         [](const std::string& s) { return s == "gluCylinder"; });
+      const bool disks = std::all_of(c.names.begin(), c.names.end(), [](const std::string& s) {
+        return s == "gluDisk" || s == "gluPartialDisk";
+      });
+      if (n.has("radii")) {
+        c.radii = n["radii"].str();
+        if (!cylinders) n["radii"].fail("\"radii\" (base and top) is for gluCylinder only");
+        if (c.radii != "equal" && c.radii != "one_zero" && c.radii != "different")
+          n["radii"].fail("one of equal, one_zero, different");
+      }
+      if (n.has("inner")) {
+        c.inner = n["inner"].str();
+        if (!disks) n["inner"].fail("\"inner\" is for gluDisk and gluPartialDisk only");
+        if (c.inner != "zero" && c.inner != "positive") n["inner"].fail("one of zero, positive");
+      }
+      break;
+    }
     case K::any_of:
     case K::all_of:
     case K::none_of:
@@ -405,7 +532,8 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       break;
   }
   n.expect_keys(allowed);
-  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared || c.kind == K::nodes) {
+  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared ||
+      c.kind == K::nodes || c.kind == K::quadric) {
     c.min = n.integer_or("min", 1, 0, 1 << 30);
     if (n.has("max")) c.max = n["max"].integer(0, 1 << 30);
     if (c.max && *c.max < c.min) n.fail("max is below min");
@@ -429,6 +557,7 @@ ConditionResult evaluate(const Condition& c, const TraceView& v) {
     case K::no_gl_error: return no_error(c, v);
     case K::nodes: return counted(c, v, "nodes");
     case K::face_set: return face_set(c, v);
+    case K::quadric: return quadric(c, v);
     case K::any_of:
     case K::all_of:
     case K::none_of: {
@@ -479,6 +608,10 @@ Text describe(const Condition& c) {
       return {"nodul VRML " + list(c.names, " / "), "VRML node " + list(c.names, " / ")};
     case K::face_set:
       return {"un IndexedFaceSet anume", "a given IndexedFaceSet"};
+    case K::quadric: {
+      const Text shape = quadric_shape(c);
+      return {"se desenează " + shape.ro, "draws " + shape.en};
+    }
     default: {
       Text t;
       for (const Condition& ch : c.children) t = Text::join(t, describe(ch), "; ");

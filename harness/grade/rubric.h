@@ -38,6 +38,7 @@ struct Condition {
     nodes,        // VRML: names: node types; count in the scene summed, in [min, max]
     face_set,     // VRML: some IndexedFaceSet has `faces` faces (of `face_sizes`, in any order,
                   // `outward_faces` / `inward_faces` of them turned that way)
+    quadric,      // names: GLU quadric calls of the given shape (slices, radii), count in [min, max]
     any_of,
     all_of,
     none_of,
@@ -54,6 +55,9 @@ struct Condition {
   std::vector<int> face_sizes;          // face_set, sorted
   std::optional<int> outward_faces;     // face_set
   std::optional<int> inward_faces;      // face_set
+  int min_slices = 0, max_slices = 1 << 30;  // quadric
+  std::string radii;                    // quadric, gluCylinder: "", equal, one_zero, different
+  std::string inner;                    // quadric, gluDisk/gluPartialDisk: "", zero, positive
   std::string at;                       // capture whose trace/state is read ("" = end of the run)
   std::string where;                    // key path in the rubric, for messages
 };

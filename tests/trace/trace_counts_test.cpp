@@ -59,6 +59,48 @@ TEST_F(TraceCounts, GluCallsAreCountedButTheirInternalGlCallsAreNot) {
   EXPECT_EQ(begin_modes_json(), json::object());
 }
 
+TEST_F(TraceCounts, QuadricsAreRecordedWithTheirShape) {
+  // Lab 4: the same gluCylinder call is a cube, a prism or a cylinder by its slices.
+  GLUquadric* q = __wrap_gluNewQuadric();
+  __wrap_gluCylinder(q, 35, 35, 49.5, 4, 1);
+  __wrap_gluCylinder(q, 35, 35, 50, 6, 1);
+  __wrap_gluCylinder(q, 35, 35, 49.5, 4, 1);
+  __wrap_gluSphere(q, 20, 16, 12);
+  __wrap_gluDisk(q, 0, 35, 5, 1);
+  __wrap_gluPartialDisk(q, 12, 35, 20, 3, 0, 120);
+  __wrap_gluDeleteQuadric(q);
+  EXPECT_EQ(quadrics_json(),
+            (json{{{"call", "gluCylinder"}, {"base", 35.0}, {"top", 35.0}, {"height", 49.5},
+                   {"slices", 4}, {"stacks", 1}, {"count", 2}},
+                  {{"call", "gluCylinder"}, {"base", 35.0}, {"top", 35.0}, {"height", 50.0},
+                   {"slices", 6}, {"stacks", 1}, {"count", 1}},
+                  {{"call", "gluSphere"}, {"radius", 20.0}, {"slices", 16}, {"stacks", 12},
+                   {"count", 1}},
+                  {{"call", "gluDisk"}, {"inner", 0.0}, {"outer", 35.0}, {"slices", 5},
+                   {"loops", 1}, {"count", 1}},
+                  {{"call", "gluPartialDisk"}, {"inner", 12.0}, {"outer", 35.0}, {"slices", 20},
+                   {"loops", 3}, {"start", 0.0}, {"sweep", 120.0}, {"count", 1}}}));
+  EXPECT_EQ(summary_json()["quadrics"], quadrics_json());
+  EXPECT_FALSE(summary_json().contains("quadrics_truncated"));
+  EXPECT_EQ(calls_json()["gluCylinder"], 3);
+}
+
+TEST_F(TraceCounts, QuadricsPastTheLimitAreFlaggedNotListed) {
+  GLUquadric* q = __wrap_gluNewQuadric();
+  for (int i = 1; i <= 64; ++i) __wrap_gluDisk(q, 0, i, 8, 1);
+  EXPECT_FALSE(summary_json().contains("quadrics_truncated"));
+  __wrap_gluDisk(q, 0, 65, 8, 1);
+  __wrap_gluDisk(q, 0, 1, 8, 1);  // a shape already listed is still counted
+  __wrap_gluDeleteQuadric(q);
+  const json s = summary_json();
+  EXPECT_EQ(s["quadrics"].size(), 64u);
+  EXPECT_EQ(s["quadrics"][0]["count"], 2);
+  EXPECT_EQ(s["quadrics_truncated"], true);
+  reset();
+  EXPECT_EQ(quadrics_json(), json::array());
+  EXPECT_FALSE(summary_json().contains("quadrics_truncated"));
+}
+
 TEST_F(TraceCounts, BeginModesAreRecordedByName) {
   const GLenum modes[] = {GL_POINTS,     GL_LINES,          GL_LINE_LOOP,    GL_LINE_STRIP,
                           GL_TRIANGLES,  GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS,

@@ -39,6 +39,16 @@ HOOKS = {
     "glFinish": ("post", "glgrade_rt_on_flush(1);"),
     # A window without AUX_ALPHA keeps its (always present) alpha at 1: see window.cpp.
     "glColorMask": ("post", "glgrade_rt_on_color_mask();"),
+    # The shape of each GLU quadric the program draws: in lab 4 the slices decide whether
+    # gluCylinder makes a cylinder, a cube or a prism (argument 0 is the quadric object).
+    "gluSphere": ("pre", "::glgrade::trace::detail::note_quadric(::glgrade::trace::detail::"
+                         "Quadric::sphere, {1}, 0, 0, {2}, {3}, 0, 0);"),
+    "gluCylinder": ("pre", "::glgrade::trace::detail::note_quadric(::glgrade::trace::detail::"
+                           "Quadric::cylinder, {1}, {2}, {3}, {4}, {5}, 0, 0);"),
+    "gluDisk": ("pre", "::glgrade::trace::detail::note_quadric(::glgrade::trace::detail::"
+                       "Quadric::disk, {1}, {2}, 0, {3}, {4}, 0, 360);"),
+    "gluPartialDisk": ("pre", "::glgrade::trace::detail::note_quadric(::glgrade::trace::detail::"
+                              "Quadric::partial_disk, {1}, {2}, 0, {3}, {4}, {5}, {6});"),
 }
 
 C_TYPE_KEYWORDS = {
@@ -248,6 +258,10 @@ def main():
                "__attribute__((visibility(\"hidden\")));\n"
                "void note_begin(unsigned mode) __attribute__((visibility(\"hidden\")));\n"
                "void note_clear(unsigned mask) __attribute__((visibility(\"hidden\")));\n"
+               "enum class Quadric : unsigned char { sphere, cylinder, disk, partial_disk };\n"
+               "void note_quadric(Quadric kind, double r1, double r2, double height, int slices,\n"
+               "                  int rings, double start, double sweep)\n"
+               "    __attribute__((visibility(\"hidden\")));\n"
                "}  // namespace glgrade::trace::detail\n")
     write(os.path.join(args.out_dir, "trace_table.h"), table_h)
 

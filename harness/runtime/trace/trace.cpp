@@ -8,6 +8,7 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "trace_table.h"
 
@@ -34,7 +35,37 @@ std::uint64_t g_clear_counts[std::size(kClearBits)];
 // Invalid modes are rare (a student passing GL_QUAD or a count by mistake): a map is fine here.
 std::map<unsigned, std::uint64_t> g_other_modes;
 
+// Each distinct GLU quadric call (kind and shape arguments), in the order first drawn. A lab
+// program draws a few dozen shapes, each again at every redraw: a short list, searched linearly.
+// Beyond kMaxQuadrics distinct calls (a program drawing shapes of ever-changing sizes) further
+// new shapes are only flagged, so the trace stays small.
+struct QuadricCall {
+  Quadric kind;
+  double r1, r2, height;
+  int slices, rings;
+  double start, sweep;
+  std::uint64_t count;
+};
+constexpr std::size_t kMaxQuadrics = 64;
+std::vector<QuadricCall> g_quadrics;
+bool g_quadrics_truncated = false;
+
 }  // namespace
+
+void note_quadric(Quadric kind, double r1, double r2, double height, int slices, int rings,
+                  double start, double sweep) {
+  for (QuadricCall& q : g_quadrics)
+    if (q.kind == kind && q.r1 == r1 && q.r2 == r2 && q.height == height && q.slices == slices &&
+        q.rings == rings && q.start == start && q.sweep == sweep) {
+      ++q.count;
+      return;
+    }
+  if (g_quadrics.size() >= kMaxQuadrics) {
+    g_quadrics_truncated = true;
+    return;
+  }
+  g_quadrics.push_back({kind, r1, r2, height, slices, rings, start, sweep, 1});
+}
 
 void note_begin(unsigned mode) {
   if (mode < kModeCount) {
@@ -84,9 +115,40 @@ nlohmann::json clear_bits_json() {
   return out;
 }
 
+nlohmann::json quadrics_json() {
+  using namespace detail;
+  nlohmann::json out = nlohmann::json::array();
+  for (const QuadricCall& q : g_quadrics) {
+    nlohmann::json j;
+    switch (q.kind) {
+      case Quadric::sphere:
+        j = {{"call", "gluSphere"}, {"radius", q.r1}, {"slices", q.slices}, {"stacks", q.rings}};
+        break;
+      case Quadric::cylinder:
+        j = {{"call", "gluCylinder"}, {"base", q.r1},        {"top", q.r2},
+             {"height", q.height},    {"slices", q.slices}, {"stacks", q.rings}};
+        break;
+      case Quadric::disk:
+        j = {{"call", "gluDisk"}, {"inner", q.r1}, {"outer", q.r2}, {"slices", q.slices},
+             {"loops", q.rings}};
+        break;
+      case Quadric::partial_disk:
+        j = {{"call", "gluPartialDisk"}, {"inner", q.r1},     {"outer", q.r2},
+             {"slices", q.slices},       {"loops", q.rings}, {"start", q.start},
+             {"sweep", q.sweep}};
+        break;
+    }
+    j["count"] = q.count;
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 nlohmann::json summary_json() {
-  return {{"calls", calls_json()}, {"begin_modes", begin_modes_json()},
-          {"clear_bits", clear_bits_json()}};
+  nlohmann::json j = {{"calls", calls_json()}, {"begin_modes", begin_modes_json()},
+                      {"clear_bits", clear_bits_json()}, {"quadrics", quadrics_json()}};
+  if (detail::g_quadrics_truncated) j["quadrics_truncated"] = true;
+  return j;
 }
 
 void reset() {
@@ -95,6 +157,8 @@ void reset() {
   std::fill(std::begin(g_counts), std::end(g_counts), 0);
   std::fill(std::begin(g_mode_counts), std::end(g_mode_counts), 0);
   g_other_modes.clear();
+  g_quadrics.clear();
+  g_quadrics_truncated = false;
 }
 
 std::vector<std::string> unexported_wrappers() {

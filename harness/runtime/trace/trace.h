@@ -23,7 +23,14 @@ nlohmann::json begin_modes_json();
 // {"GL_DEPTH_BUFFER_BIT": 3, ...}: how many glClear calls included each buffer bit.
 nlohmann::json clear_bits_json();
 
-// {"calls": ..., "begin_modes": ..., "clear_bits": ...}: what the program called so far.
+// [{"call": "gluCylinder", "base": 35, "top": 35, "height": 50, "slices": 4, "stacks": 1,
+// "count": 2}, ...]: each distinct GLU quadric call with its shape arguments (gluSphere: radius,
+// slices, stacks; gluDisk: inner, outer, slices, loops; gluPartialDisk: also start, sweep), in
+// the order first drawn, at most 64 of them.
+nlohmann::json quadrics_json();
+
+// {"calls": ..., "begin_modes": ..., "clear_bits": ..., "quadrics": ...} (and
+// "quadrics_truncated": true past 64 distinct quadric calls): what the program called so far.
 nlohmann::json summary_json();
 
 // The fixed-function state labs care about, queried from the current context (one JSON object,
