@@ -325,6 +325,27 @@ void area_ratio(const BehaviourSpec& s, const Drawn& a, const Drawn& b, Criterio
                       s.a + "` (expected " + num(s.min, en) + " to " + num(s.max, en) + ")."};
 }
 
+// A solid cut by the view volume's near and far planes keeps its outline but loses its middle:
+// the share of its own bounding box it covers drops (lab 3's cylinder, lab 4's sphere).
+void fills(const BehaviourSpec& s, const Drawn& d, CriterionResult& out) {
+  const double area = static_cast<double>(d.box.area());
+  const double f = area > 0 ? d.pixels / area : 0.0;
+  const bool ok = d.pixels > 0 && f >= s.min_fraction && f <= s.max_fraction;
+  verdict(out, ok);
+  out.figures = {{"fraction", f}, {"box", {d.box.x, d.box.y, d.box.width, d.box.height}}};
+  const Lang ro = Lang::ro, en = Lang::en;
+  out.feedback = {"În captura `" + s.a + "` desenul acoperă " + num(100 * f, ro, 1) +
+                      "% din dreptunghiul care îl încadrează (" + std::to_string(d.box.width) +
+                      "×" + std::to_string(d.box.height) + " px; se așteaptă între " +
+                      num(100 * s.min_fraction, ro, 1) + "% și " +
+                      num(100 * s.max_fraction, ro, 1) + "%).",
+                  "In capture `" + s.a + "` the drawing covers " + num(100 * f, en, 1) +
+                      "% of the box around it (" + std::to_string(d.box.width) + "×" +
+                      std::to_string(d.box.height) + " px; expected " +
+                      num(100 * s.min_fraction, en, 1) + "% to " +
+                      num(100 * s.max_fraction, en, 1) + "%)."};
+}
+
 }  // namespace
 
 void grade_behaviour(const BehaviourSpec& s, const std::map<std::string, Frame>& frames,
@@ -355,7 +376,8 @@ void grade_behaviour(const BehaviourSpec& s, const std::map<std::string, Frame>&
     return;
   }
   const Drawn b = two ? drawn(s, fb->second.image, bg) : Drawn{};
-  const bool needs_drawing = s.kind == K::moved || s.kind == K::still || s.kind == K::aspect;
+  const bool needs_drawing =
+      s.kind == K::moved || s.kind == K::still || s.kind == K::aspect || s.kind == K::fills;
   if (needs_drawing && (a.pixels == 0 || (two && b.pixels == 0))) {
     const std::string empty = a.pixels == 0 ? s.a : s.b;
     out.status = Status::failed;
@@ -376,6 +398,7 @@ void grade_behaviour(const BehaviourSpec& s, const std::map<std::string, Frame>&
     case K::components: components(s, a, out); break;
     case K::shaded: shaded(s, ia, a, out); break;
     case K::area_ratio: area_ratio(s, a, b, out); break;
+    case K::fills: fills(s, a, out); break;
   }
   out.figures["background"] = bg;
   if (two && s.kind != K::moved && s.kind != K::still && !context.empty())

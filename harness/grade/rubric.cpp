@@ -105,7 +105,7 @@ BehaviourSpec::Kind behaviour_kind(const Node& n) {
       {"colours", BehaviourSpec::Kind::colours},     {"covers", BehaviourSpec::Kind::covers},
       {"aspect", BehaviourSpec::Kind::aspect},       {"colour_at", BehaviourSpec::Kind::colour_at},
       {"components", BehaviourSpec::Kind::components}, {"shaded", BehaviourSpec::Kind::shaded},
-      {"area_ratio", BehaviourSpec::Kind::area_ratio}};
+      {"area_ratio", BehaviourSpec::Kind::area_ratio}, {"fills", BehaviourSpec::Kind::fills}};
   auto it = kinds.find(n.str());
   if (it == kinds.end()) {
     std::string list;
@@ -134,6 +134,7 @@ BehaviourKeys behaviour_keys(BehaviourSpec::Kind k) {
     case K::components: return {{"min", "max", "min_px"}, false};
     case K::shaded: return {{"min"}, false};
     case K::area_ratio: return {{"min", "max"}, true};
+    case K::fills: return {{"min_fraction", "max_fraction"}, false};
   }
   return {{}, false};
 }

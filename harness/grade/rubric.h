@@ -82,6 +82,7 @@ struct BehaviourSpec {
     components,  // capture a shows [min, max] separate drawn parts of min_px each
     shaded,      // the drawing of capture a has at least min levels of brightness (lit, not flat)
     area_ratio,  // drawn area of b / drawn area of a in [min, max]
+    fills,       // the drawing covers [min_fraction, max_fraction] of its own bounding box
   };
   Kind kind = Kind::moved;
   std::string a, b;  // captures (from, to)
