@@ -135,8 +135,22 @@ ConditionResult counted(const Condition& c, const TraceView& v, const char* tabl
   const std::string what = list(c.names, " / ");
   const Text subject = c.kind == K::called  ? Text{what, what}
                        : c.kind == K::nodes ? Text{"nodul VRML " + what, "VRML node " + what}
-                                            : Text{"glBegin cu " + what, "glBegin with " + what};
+                                            : Text{"`glBegin` cu " + what, "`glBegin` with " + what};
   const Text t = times(n);
+  if (c.kind == K::nodes) {
+    // Nodes are in the scene, not called: "the scene has 8 `Sphere` nodes, at least 12 expected".
+    const std::string k = std::to_string(n);
+    r.observed = {n == 0 ? "scena nu are niciun nod " + what : "scena are " + k + " noduri " + what,
+                  n == 0 ? "the scene has no " + what + " node"
+                         : "the scene has " + k + " " + what + (n == 1 ? " node" : " nodes")};
+    if (!r.holds && n < c.min)
+      r.observed = {r.observed.ro + ", cel puțin " + std::to_string(c.min) + " așteptate",
+                    r.observed.en + ", at least " + std::to_string(c.min) + " expected"};
+    if (!r.holds && c.max && n > *c.max)
+      r.observed = {r.observed.ro + ", cel mult " + std::to_string(*c.max) + " așteptate",
+                    r.observed.en + ", at most " + std::to_string(*c.max) + " expected"};
+    return r;
+  }
   if (n == 0) {
     r.observed = {subject.ro + " nu este apelat(ă) niciodată", subject.en + " is never called"};
   } else if (n < c.min) {
@@ -279,26 +293,32 @@ ConditionResult face_set(const Condition& c, const TraceView& v) {
     break;  // a scene is the same in every scenario
   }
   r.figure = seen;
-  std::string want = c.faces ? std::to_string(*c.faces) + " faces" : std::string("faces");
-  std::string want_ro = c.faces ? std::to_string(*c.faces) + " fețe" : std::string("fețe");
+  // "of 6 faces with [4, ...] vertices", "with 5 faces turned outward and 1 inward".
+  std::string want, want_ro;
+  if (c.faces) want = " of " + std::to_string(*c.faces) + " faces", want_ro = " cu " + std::to_string(*c.faces) + " fețe";
   if (!c.face_sizes.empty()) {
-    want += " with " + sizes_text(c.face_sizes) + " vertices";
-    want_ro += " cu " + sizes_text(c.face_sizes) + " vârfuri";
+    want += (c.faces ? " with " : " with faces of ") + sizes_text(c.face_sizes) + " vertices";
+    want_ro += (c.faces ? " cu " : " cu fețe de ") + sizes_text(c.face_sizes) + " vârfuri";
   }
-  if (c.outward_faces) {
-    want += ", " + std::to_string(*c.outward_faces) + " of them outward";
-    want_ro += ", dintre care " + std::to_string(*c.outward_faces) + " spre exterior";
-  }
-  if (c.inward_faces) {
-    want += (c.outward_faces ? ", " : ", of them ") + std::to_string(*c.inward_faces) + " inward";
-    want_ro += (c.outward_faces ? ", " : ", dintre care ") + std::to_string(*c.inward_faces) +
-               " spre interior";
+  if (c.outward_faces || c.inward_faces) {
+    std::string en, ro;
+    if (c.outward_faces) {
+      en = std::to_string(*c.outward_faces) + " faces turned outward";
+      ro = std::to_string(*c.outward_faces) + " fețe întoarse spre exterior";
+    }
+    if (c.inward_faces) {
+      const std::string k = std::to_string(*c.inward_faces);
+      en += c.outward_faces ? " and " + k + " inward" : k + " faces turned inward";
+      ro += c.outward_faces ? " și " + k + " spre interior" : k + " fețe întoarse spre interior";
+    }
+    want += (want.empty() ? " with " : ", ") + en;
+    want_ro += (want_ro.empty() ? " cu " : ", ") + ro;
   }
   Text got;
   for (const json& f : seen) got = Text::join(got, face_set_text(f), "; ");
   if (seen.empty()) got = {"niciunul", "none"};
-  r.observed = {"IndexedFaceSet cu " + want_ro + (r.holds ? "" : ": scena are " + got.ro),
-                "IndexedFaceSet of " + want + (r.holds ? "" : ": the scene has " + got.en)};
+  r.observed = {"un IndexedFaceSet" + want_ro + (r.holds ? "" : ": scena are " + got.ro),
+                "an IndexedFaceSet" + want + (r.holds ? "" : ": the scene has " + got.en)};
   return r;
 }
 
@@ -359,7 +379,9 @@ ConditionResult quadric(const Condition& c, const TraceView& v) {
     long long n = 0;
     for (const json& q : trace.value("quadrics", json::array())) {
       if (quadric_matches(c, q)) n += q.value("count", 0LL);
-      if (drawn && drawn->size() < 16) drawn->push_back(quadric_text(q));
+      const bool same_call = std::find(c.names.begin(), c.names.end(), q.value("call", "")) !=
+                             c.names.end();
+      if (drawn && same_call && drawn->size() < 16) drawn->push_back(quadric_text(q));
     }
     return n;
   };
@@ -392,9 +414,10 @@ ConditionResult quadric(const Condition& c, const TraceView& v) {
   if (!r.holds) {
     std::string calls;
     for (const std::string& d : drawn) calls += (calls.empty() ? "" : ", ") + d;
+    const std::string names = list(c.names, " / ");
     r.observed = drawn.empty()
-                     ? Text::join(r.observed, {"programul nu desenează nicio cvadrică GLU",
-                                               "the program draws no GLU quadric"}, "; ")
+                     ? Text::join(r.observed, {"programul nu apelează " + names,
+                                               "the program makes no " + names + " call"}, "; ")
                      : Text::join(r.observed, {"programul desenează " + calls,
                                                "the program draws " + calls}, "; ");
   }
@@ -593,7 +616,7 @@ Text describe(const Condition& c) {
     case K::called:
       return {"se apelează " + list(c.names, " / "), "calls " + list(c.names, " / ")};
     case K::begin_mode:
-      return {"glBegin cu " + list(c.names, " / "), "glBegin with " + list(c.names, " / ")};
+      return {"`glBegin` cu " + list(c.names, " / "), "`glBegin` with " + list(c.names, " / ")};
     case K::cleared:
       return {"glClear cu " + list(c.names), "glClear with " + list(c.names)};
     case K::enabled:

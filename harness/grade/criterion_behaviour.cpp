@@ -206,13 +206,20 @@ void colours(const BehaviourSpec& s, const cv::Mat& img, const Drawn& d, Criteri
   out.figures = {{"colours", count}, {"hue_clusters", clusters}, {"grey_pixels", grey}};
   const Lang ro = Lang::ro, en = Lang::en;
   const std::string range_en =
-      s.max < 1e8 ? "between " + num(s.min, en) + " and " + num(s.max, en) : "at least " + num(s.min, en);
+      s.min == s.max ? "exactly " + num(s.min, en)
+      : s.max < 1e8  ? "between " + num(s.min, en) + " and " + num(s.max, en)
+                     : "at least " + num(s.min, en);
   const std::string range_ro =
-      s.max < 1e8 ? "între " + num(s.min, ro) + " și " + num(s.max, ro) : "cel puțin " + num(s.min, ro);
-  out.feedback = {"Captura `" + s.a + "` arată " + std::to_string(count) +
-                      " culori distincte (se așteaptă " + range_ro + ").",
-                  "Capture `" + s.a + "` shows " + std::to_string(count) +
-                      " distinct colours (expected " + range_en + ")."};
+      s.min == s.max ? "exact " + num(s.min, ro)
+      : s.max < 1e8  ? "între " + num(s.min, ro) + " și " + num(s.max, ro)
+                     : "cel puțin " + num(s.min, ro);
+  const std::string n = std::to_string(count);
+  out.feedback = {"Captura `" + s.a + "` arată " +
+                      (count == 1 ? "o singură culoare" : n + " culori distincte") +
+                      " (se așteaptă " + range_ro + ").",
+                  "Capture `" + s.a + "` shows " + n +
+                      (count == 1 ? " colour" : " distinct colours") + " (expected " + range_en +
+                      ")."};
 }
 
 cv::Rect region_px(const std::array<double, 4>& r, cv::Size size) {
@@ -286,10 +293,13 @@ void components(const BehaviourSpec& s, const Drawn& d, CriterionResult& out) {
   const Lang ro = Lang::ro, en = Lang::en;
   const std::string max_ro = s.max < 1e8 ? " și cel mult " + num(s.max, ro) : "";
   const std::string max_en = s.max < 1e8 ? " and at most " + num(s.max, en) : "";
-  out.feedback = {"Captura `" + s.a + "` arată " + std::to_string(count) +
-                      " obiecte separate (se așteaptă cel puțin " + num(s.min, ro) + max_ro + ").",
-                  "Capture `" + s.a + "` shows " + std::to_string(count) +
-                      " separate objects (expected at least " + num(s.min, en) + max_en + ")."};
+  const std::string k = std::to_string(count);
+  out.feedback = {"Captura `" + s.a + "` arată " +
+                      (count == 1 ? "un singur obiect" : k + " obiecte separate") +
+                      " (se așteaptă cel puțin " + num(s.min, ro) + max_ro + ").",
+                  "Capture `" + s.a + "` shows " + k +
+                      (count == 1 ? " separate object" : " separate objects") +
+                      " (expected at least " + num(s.min, en) + max_en + ")."};
 }
 
 void shaded(const BehaviourSpec& s, const cv::Mat& img, const Drawn& d, CriterionResult& out) {
@@ -319,10 +329,16 @@ void area_ratio(const BehaviourSpec& s, const Drawn& a, const Drawn& b, Criterio
   verdict(out, ok);
   out.figures = {{"ratio", r}, {"pixels_from", a.pixels}, {"pixels_to", b.pixels}};
   const Lang ro = Lang::ro, en = Lang::en;
+  // Without a "max" the range is open: "at least 5", not "between 5 and 1000000000".
+  const bool open = s.max >= 1e8;
+  const std::string want_ro = open ? "cel puțin " + num(s.min, ro)
+                                   : "între " + num(s.min, ro) + " și " + num(s.max, ro);
+  const std::string want_en =
+      open ? "at least " + num(s.min, en) : num(s.min, en) + " to " + num(s.max, en);
   out.feedback = {"Aria desenului din `" + s.b + "` este de " + num(r, ro) + " ori cea din `" +
-                      s.a + "` (se așteaptă între " + num(s.min, ro) + " și " + num(s.max, ro) + ").",
+                      s.a + "` (se așteaptă " + want_ro + ").",
                   "The drawing in `" + s.b + "` covers " + num(r, en) + " times the area of `" +
-                      s.a + "` (expected " + num(s.min, en) + " to " + num(s.max, en) + ")."};
+                      s.a + "` (expected " + want_en + ")."};
 }
 
 // A solid cut by the view volume's near and far planes keeps its outline but loses its middle:

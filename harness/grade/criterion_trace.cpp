@@ -1,4 +1,5 @@
 // Trace criteria: the program's GL calls, glBegin modes and GL state, required or forbidden.
+#include <algorithm>
 #include <cctype>
 
 #include "harness/grade/criteria.h"
@@ -18,7 +19,21 @@ void grade_trace(const TraceSpec& spec, const TraceView& view, CriterionResult& 
     figures.push_back({{"where", c.where}, {"holds", ok}, {"value", r.figure}});
     Text said = r.observed;
     if (forbidden && !ok) said = {"nepermis aici: " + r.observed.ro, "not allowed here: " + r.observed.en};
-    (ok ? right : wrong) = Text::join(ok ? right : wrong, said, "; ");
+    Text& into = ok ? right : wrong;
+    // Conditions about one call each say what the program drew ("the program draws
+    // gluCylinder(...), ..."): said once, not once per condition.
+    auto add = [](std::string& to, const std::string& what) {
+      std::size_t start = 0;
+      while (start <= what.size()) {
+        const std::size_t end = std::min(what.find("; ", start), what.size());
+        const std::string part = what.substr(start, end - start);
+        if (!part.empty() && ("; " + to + "; ").find("; " + part + "; ") == std::string::npos)
+          to += (to.empty() ? "" : "; ") + part;
+        start = end + 2;
+      }
+    };
+    add(into.ro, said.ro);
+    add(into.en, said.en);
   };
   for (const Condition& c : spec.require) note(c, false);
   for (const Condition& c : spec.forbid) note(c, true);

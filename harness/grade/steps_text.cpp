@@ -54,8 +54,31 @@ Text steps_between(const Rubric& rubric, const std::string& from, const std::str
       if (c->name == to) ib = i;
     }
   if (ia < 0 || ib <= ia) return {};
-  Text t;
-  for (int i = ia + 1; i < ib; ++i) t = Text::join(t, describe_step(steps[i]), ", ");
+  // Repeated steps are told once with their count: "a left mouse click (2 times)", not "a left
+  // mouse click, a left mouse click".
+  Text t, last;
+  int times = 0;
+  auto flush = [&] {
+    if (times == 0) return;
+    Text said = last;
+    if (times > 1) {
+      said.ro += " (de " + std::to_string(times) + " ori)";
+      said.en += " (" + std::to_string(times) + " times)";
+    }
+    t = Text::join(t, said, ", ");
+  };
+  for (int i = ia + 1; i < ib; ++i) {
+    const Text d = describe_step(steps[i]);
+    if (d.empty()) continue;
+    if (times > 0 && d.ro == last.ro && d.en == last.en) {
+      ++times;
+      continue;
+    }
+    flush();
+    last = d;
+    times = 1;
+  }
+  flush();
   return t;
 }
 
