@@ -1,0 +1,74 @@
+/* Buggy variant of lab 4 app 1: the anisotropic myReshape, so in a window that is not square
+ * the sphere shows as an ellipse. Must lose round. */
+/*
+ * Laborator 4, Aplicatia 1: o sfera GLU (gluSphere) in locul patratului.
+ * Volumul de vizualizare are adancime cat diametrul sferei.
+ */
+#include "glos.h"
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/glaux.h>
+
+void myinit(void);
+void CALLBACK display(void);
+void CALLBACK myReshape(GLsizei w, GLsizei h);
+void CALLBACK MutaStanga(void);
+void CALLBACK MutaDreapta(void);
+
+static GLfloat x = 0;
+GLUquadricObj *q;
+
+void myinit(void)
+{
+    glClearColor(1.0, 1.0, 1.0, 1.0);
+    q = gluNewQuadric();
+    gluQuadricDrawStyle(q, GLU_LINE);
+}
+
+void CALLBACK MutaStanga(void)
+{
+    x = x - 10;
+}
+
+void CALLBACK MutaDreapta(void)
+{
+    x = x + 10;
+}
+
+void CALLBACK display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    glLoadIdentity();
+    glTranslatef(x, 0.0, 0.0);
+    glRotatef(70, 1, 0, 0);
+
+    glColor3f(1.0, 0.0, 0.0);
+    gluSphere(q, 100.0, 20, 16);
+
+    glFlush();
+}
+
+void CALLBACK myReshape(GLsizei w, GLsizei h)
+{
+    if (!h) return;
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-160.0, 160.0, -160.0, 160.0, -160.0, 160.0);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+int main(int argc, char** argv)
+{
+    auxInitDisplayMode(AUX_SINGLE | AUX_RGB);
+    auxInitPosition(0, 0, 300, 300);
+    auxInitWindow("Sfera");
+    myinit();
+    auxKeyFunc(AUX_LEFT, MutaStanga);
+    auxKeyFunc(AUX_RIGHT, MutaDreapta);
+    auxReshapeFunc(myReshape);
+    auxMainLoop(display);
+    return(0);
+}
