@@ -132,17 +132,27 @@ ConditionResult counted(const Condition& c, const TraceView& v, const char* tabl
   ConditionResult r;
   r.figure = n;
   r.holds = n >= c.min && (!c.max || n <= *c.max);
-  const std::string what = list(c.names, " / ");
-  const Text subject = c.kind == K::called  ? Text{what, what}
-                       : c.kind == K::nodes ? Text{"nodul VRML " + what, "VRML node " + what}
-                                            : Text{"`glBegin` cu " + what, "`glBegin` with " + what};
+  // A long list of alternatives (every glVertex variant, every aux solid) is named by its
+  // first three: "`glVertex2f` / `glVertex2d` / `glVertex2i` / ... (8 more)".
+  Text names{list(c.names, " / "), list(c.names, " / ")};
+  if (c.names.size() > 4) {
+    const std::vector<std::string> first(c.names.begin(), c.names.begin() + 3);
+    const std::string more = std::to_string(c.names.size() - 3);
+    names = {list(first, " / ") + " / ... (încă " + more + ")",
+             list(first, " / ") + " / ... (" + more + " more)"};
+  }
+  const Text subject =
+      c.kind == K::called  ? names
+      : c.kind == K::nodes ? Text{"nodul VRML " + names.ro, "VRML node " + names.en}
+                           : Text{"`glBegin` cu " + names.ro, "`glBegin` with " + names.en};
   const Text t = times(n);
   if (c.kind == K::nodes) {
     // Nodes are in the scene, not called: "the scene has 8 `Sphere` nodes, at least 12 expected".
     const std::string k = std::to_string(n);
-    r.observed = {n == 0 ? "scena nu are niciun nod " + what : "scena are " + k + " noduri " + what,
-                  n == 0 ? "the scene has no " + what + " node"
-                         : "the scene has " + k + " " + what + (n == 1 ? " node" : " nodes")};
+    r.observed = {n == 0 ? "scena nu are niciun nod " + names.ro
+                         : "scena are " + k + (n == 1 ? " nod " : " noduri ") + names.ro,
+                  n == 0 ? "the scene has no " + names.en + " node"
+                         : "the scene has " + k + " " + names.en + (n == 1 ? " node" : " nodes")};
     if (!r.holds && n < c.min)
       r.observed = {r.observed.ro + ", cel puțin " + std::to_string(c.min) + " așteptate",
                     r.observed.en + ", at least " + std::to_string(c.min) + " expected"};
@@ -411,15 +421,11 @@ ConditionResult quadric(const Condition& c, const TraceView& v) {
     r.observed = r.observed + Text{"(cel mult " + std::to_string(*c.max) + " așteptat)",
                                    "(at most " + std::to_string(*c.max) + " expected)"};
   r.observed = r.observed + at_suffix(c.at);
-  if (!r.holds) {
+  if (!r.holds && !drawn.empty()) {
     std::string calls;
     for (const std::string& d : drawn) calls += (calls.empty() ? "" : ", ") + d;
-    const std::string names = list(c.names, " / ");
-    r.observed = drawn.empty()
-                     ? Text::join(r.observed, {"programul nu apelează " + names,
-                                               "the program makes no " + names + " call"}, "; ")
-                     : Text::join(r.observed, {"programul desenează " + calls,
-                                               "the program draws " + calls}, "; ");
+    r.observed = Text::join(r.observed, {"programul desenează " + calls,
+                                         "the program draws " + calls}, "; ");
   }
   return r;
 }
