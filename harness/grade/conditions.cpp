@@ -131,11 +131,35 @@ ConditionResult counted(const Condition& c, const TraceView& v, const char* tabl
   ConditionResult r;
   r.figure = n;
   r.holds = n >= c.min && (!c.max || n <= *c.max);
-  const std::string what = list(c.names, " / ");
-  const Text subject = c.kind == K::called  ? Text{what, what}
-                       : c.kind == K::nodes ? Text{"nodul VRML " + what, "VRML node " + what}
-                                            : Text{"glBegin cu " + what, "glBegin with " + what};
+  // A long list of alternatives (every glVertex variant, every aux solid) is named by its
+  // first three: "`glVertex2f` / `glVertex2d` / `glVertex2i` / ... (8 more)".
+  Text names{list(c.names, " / "), list(c.names, " / ")};
+  if (c.names.size() > 4) {
+    const std::vector<std::string> first(c.names.begin(), c.names.begin() + 3);
+    const std::string more = std::to_string(c.names.size() - 3);
+    names = {list(first, " / ") + " / ... (încă " + more + ")",
+             list(first, " / ") + " / ... (" + more + " more)"};
+  }
+  const Text subject =
+      c.kind == K::called  ? names
+      : c.kind == K::nodes ? Text{"nodul VRML " + names.ro, "VRML node " + names.en}
+                           : Text{"`glBegin` cu " + names.ro, "`glBegin` with " + names.en};
   const Text t = times(n);
+  if (c.kind == K::nodes) {
+    // Nodes are in the scene, not called: "the scene has 8 `Sphere` nodes, at least 12 expected".
+    const std::string k = std::to_string(n);
+    r.observed = {n == 0 ? "scena nu are niciun nod " + names.ro
+                         : "scena are " + k + (n == 1 ? " nod " : " noduri ") + names.ro,
+                  n == 0 ? "the scene has no " + names.en + " node"
+                         : "the scene has " + k + " " + names.en + (n == 1 ? " node" : " nodes")};
+    if (!r.holds && n < c.min)
+      r.observed = {r.observed.ro + ", cel puțin " + std::to_string(c.min) + " așteptate",
+                    r.observed.en + ", at least " + std::to_string(c.min) + " expected"};
+    if (!r.holds && c.max && n > *c.max)
+      r.observed = {r.observed.ro + ", cel mult " + std::to_string(*c.max) + " așteptate",
+                    r.observed.en + ", at most " + std::to_string(*c.max) + " expected"};
+    return r;
+  }
   if (n == 0) {
     r.observed = {subject.ro + " nu este apelat(ă) niciodată", subject.en + " is never called"};
   } else if (n < c.min) {
@@ -242,6 +266,24 @@ std::string sizes_text(const std::vector<int>& sizes) {
   return "[" + s + "]";
 }
 
+// "6 faces [4, 4, 4, 4, 4, 4], 5 outward, 1 inward".
+Text face_set_text(const json& f) {
+  const std::string n = std::to_string(f["faces"].get<int>());
+  const std::string sizes = sizes_text(f["face_sizes"].get<std::vector<int>>());
+  Text t{n + " fețe " + sizes, n + " faces " + sizes};
+  if (f["outward"].is_number() && f["inward"].is_number()) {
+    const std::string out = std::to_string(f["outward"].get<int>());
+    const std::string in = std::to_string(f["inward"].get<int>());
+    t.ro += ", " + out + " spre exterior, " + in + " spre interior";
+    t.en += ", " + out + " outward, " + in + " inward";
+  }
+  return t;
+}
+
+bool count_matches(const std::optional<int>& want, const json& got) {
+  return !want || (got.is_number() && got.get<int>() == *want);
+}
+
 ConditionResult face_set(const Condition& c, const TraceView& v) {
   ConditionResult r;
   json seen = json::array();
@@ -251,29 +293,139 @@ ConditionResult face_set(const Condition& c, const TraceView& v) {
       std::vector<int> sizes = ifs.value("face_sizes", std::vector<int>{});
       std::sort(sizes.begin(), sizes.end());
       const int faces = ifs.value("faces", 0);
-      seen.push_back({{"faces", faces}, {"face_sizes", sizes}});
-      if ((!c.faces || *c.faces == faces) && (c.face_sizes.empty() || c.face_sizes == sizes))
+      const json out = ifs.value("outward_faces", json()), in = ifs.value("inward_faces", json());
+      seen.push_back({{"faces", faces}, {"face_sizes", sizes}, {"outward", out}, {"inward", in}});
+      if ((!c.faces || *c.faces == faces) && (c.face_sizes.empty() || c.face_sizes == sizes) &&
+          count_matches(c.outward_faces, out) && count_matches(c.inward_faces, in))
         r.holds = true;
     }
     break;  // a scene is the same in every scenario
   }
   r.figure = seen;
-  std::string want = c.faces ? std::to_string(*c.faces) + " faces" : std::string("faces");
-  std::string want_ro = c.faces ? std::to_string(*c.faces) + " fețe" : std::string("fețe");
+  // "of 6 faces with [4, ...] vertices", "with 5 faces turned outward and 1 inward".
+  std::string want, want_ro;
+  if (c.faces) want = " of " + std::to_string(*c.faces) + " faces", want_ro = " cu " + std::to_string(*c.faces) + " fețe";
   if (!c.face_sizes.empty()) {
-    want += " with " + sizes_text(c.face_sizes) + " vertices";
-    want_ro += " cu " + sizes_text(c.face_sizes) + " vârfuri";
+    want += (c.faces ? " with " : " with faces of ") + sizes_text(c.face_sizes) + " vertices";
+    want_ro += (c.faces ? " cu " : " cu fețe de ") + sizes_text(c.face_sizes) + " vârfuri";
   }
-  std::string got, got_ro;
-  for (const json& f : seen) {
-    got += (got.empty() ? "" : "; ") + std::to_string(f["faces"].get<int>()) + " faces " +
-           sizes_text(f["face_sizes"].get<std::vector<int>>());
-    got_ro += (got_ro.empty() ? "" : "; ") + std::to_string(f["faces"].get<int>()) + " fețe " +
-              sizes_text(f["face_sizes"].get<std::vector<int>>());
+  if (c.outward_faces || c.inward_faces) {
+    std::string en, ro;
+    if (c.outward_faces) {
+      en = std::to_string(*c.outward_faces) + " faces turned outward";
+      ro = std::to_string(*c.outward_faces) + " fețe întoarse spre exterior";
+    }
+    if (c.inward_faces) {
+      const std::string k = std::to_string(*c.inward_faces);
+      en += c.outward_faces ? " and " + k + " inward" : k + " faces turned inward";
+      ro += c.outward_faces ? " și " + k + " spre interior" : k + " fețe întoarse spre interior";
+    }
+    want += (want.empty() ? " with " : ", ") + en;
+    want_ro += (want_ro.empty() ? " cu " : ", ") + ro;
   }
-  if (seen.empty()) got = "none", got_ro = "niciunul";
-  r.observed = {"IndexedFaceSet cu " + want_ro + (r.holds ? "" : ": scena are " + got_ro),
-                "IndexedFaceSet of " + want + (r.holds ? "" : ": the scene has " + got)};
+  Text got;
+  for (const json& f : seen) got = Text::join(got, face_set_text(f), "; ");
+  if (seen.empty()) got = {"niciunul", "none"};
+  r.observed = {"un IndexedFaceSet" + want_ro + (r.holds ? "" : ": scena are " + got.ro),
+                "an IndexedFaceSet" + want + (r.holds ? "" : ": the scene has " + got.en)};
+  return r;
+}
+
+const std::set<std::string> kQuadrics = {"gluSphere", "gluCylinder", "gluDisk", "gluPartialDisk"};
+
+bool quadric_matches(const Condition& c, const json& q) {
+  const std::string call = q.value("call", "");
+  if (std::find(c.names.begin(), c.names.end(), call) == c.names.end()) return false;
+  const int slices = q.value("slices", 0);
+  if (slices < c.min_slices || slices > c.max_slices) return false;
+  if (!c.radii.empty()) {
+    const double base = q.value("base", 0.0), top = q.value("top", 0.0);
+    const bool zero = base == 0 || top == 0;
+    if (c.radii == "equal" && !(base == top && base != 0)) return false;
+    if (c.radii == "one_zero" && !(zero && base != top)) return false;
+    if (c.radii == "different" && !(!zero && base != top)) return false;
+  }
+  if (c.inner == "zero" && q.value("inner", 0.0) != 0) return false;
+  if (c.inner == "positive" && !(q.value("inner", 0.0) > 0)) return false;
+  return true;
+}
+
+// "gluCylinder(35, 35, 50, slices 6)": the shape arguments as the student wrote them.
+std::string quadric_text(const json& q) {
+  auto n = [&](const char* k) { return num(q.value(k, 0.0), Lang::en); };
+  const std::string call = q.value("call", "?");
+  std::string args;
+  if (call == "gluSphere") args = n("radius");
+  if (call == "gluCylinder") args = n("base") + ", " + n("top") + ", " + n("height");
+  if (call == "gluDisk" || call == "gluPartialDisk") args = n("inner") + ", " + n("outer");
+  args += ", slices " + std::to_string(q.value("slices", 0));
+  if (call == "gluPartialDisk") args += ", " + n("start") + "°+" + n("sweep") + "°";
+  return "`" + call + "(" + args + ")`";
+}
+
+Text quadric_shape(const Condition& c) {
+  Text t{list(c.names, " / "), list(c.names, " / ")};
+  if (c.min_slices == c.max_slices) {
+    t.ro += " cu slices = " + std::to_string(c.min_slices);
+    t.en += " with slices = " + std::to_string(c.min_slices);
+  } else if (c.min_slices > 0 || c.max_slices < (1 << 30)) {
+    const std::string lo = std::to_string(c.min_slices), hi = std::to_string(c.max_slices);
+    t.ro += c.max_slices < (1 << 30) ? " cu slices între " + lo + " și " + hi
+                                     : " cu slices de cel puțin " + lo;
+    t.en += c.max_slices < (1 << 30) ? " with slices " + lo + " to " + hi
+                                     : " with at least " + lo + " slices";
+  }
+  if (c.radii == "equal") t.ro += ", raze egale", t.en += ", equal radii";
+  if (c.radii == "one_zero") t.ro += ", o rază 0", t.en += ", one radius 0";
+  if (c.radii == "different") t.ro += ", raze diferite, nenule", t.en += ", different non-zero radii";
+  if (c.inner == "zero") t.ro += ", raza interioară 0", t.en += ", inner radius 0";
+  if (c.inner == "positive") t.ro += ", raza interioară > 0", t.en += ", inner radius > 0";
+  return t;
+}
+
+ConditionResult quadric(const Condition& c, const TraceView& v) {
+  auto matching = [&](const json& trace, std::vector<std::string>* drawn) {
+    long long n = 0;
+    for (const json& q : trace.value("quadrics", json::array())) {
+      if (quadric_matches(c, q)) n += q.value("count", 0LL);
+      const bool same_call = std::find(c.names.begin(), c.names.end(), q.value("call", "")) !=
+                             c.names.end();
+      if (drawn && same_call && drawn->size() < 16) drawn->push_back(quadric_text(q));
+    }
+    return n;
+  };
+  long long n = 0;
+  std::vector<std::string> drawn;
+  if (!c.at.empty()) {
+    const json* cap = capture_entry(v, c.at);
+    if (cap && cap->contains("trace")) n = matching((*cap)["trace"], &drawn);
+  } else {
+    for (const json* r : v.runs)
+      if (r && r->contains("trace")) {
+        std::vector<std::string> d;
+        const long long k = matching((*r)["trace"], &d);
+        if (k >= n) n = k, drawn = d;
+      }
+  }
+  ConditionResult r;
+  r.figure = n;
+  r.holds = n >= c.min && (!c.max || n <= *c.max);
+  const Text shape = quadric_shape(c), t = times(n);
+  r.observed = {shape.ro + ": apelat(ă) " + t.ro, shape.en + ": called " + t.en};
+  if (n == 0) r.observed = {shape.ro + ": nu este apelat(ă) niciodată", shape.en + ": never called"};
+  if (!r.holds && n > 0 && n < c.min)
+    r.observed = r.observed + Text{"(cel puțin " + std::to_string(c.min) + " așteptat)",
+                                   "(at least " + std::to_string(c.min) + " expected)"};
+  if (!r.holds && c.max && n > *c.max)
+    r.observed = r.observed + Text{"(cel mult " + std::to_string(*c.max) + " așteptat)",
+                                   "(at most " + std::to_string(*c.max) + " expected)"};
+  r.observed = r.observed + at_suffix(c.at);
+  if (!r.holds && !drawn.empty()) {
+    std::string calls;
+    for (const std::string& d : drawn) calls += (calls.empty() ? "" : ", ") + d;
+    r.observed = Text::join(r.observed, {"programul desenează " + calls,
+                                         "the program draws " + calls}, "; ");
+  }
   return r;
 }
 
@@ -301,7 +453,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       {"called", K::called},     {"begin_mode", K::begin_mode}, {"cleared", K::cleared},
       {"enabled", K::enabled},   {"disabled", K::disabled},     {"state", K::state},
       {"window", K::window},     {"no_gl_error", K::no_gl_error}, {"any_of", K::any_of},
-      {"nodes", K::nodes},       {"face_set", K::face_set},
+      {"nodes", K::nodes},       {"face_set", K::face_set},     {"quadric", K::quadric},
       {"all_of", K::all_of},     {"none_of", K::none_of}};
   Condition c;
   c.where = n.path();
@@ -314,7 +466,7 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
     }
   if (key.empty())
     n.fail("a condition names one of called, begin_mode, cleared, enabled, disabled, state, "
-           "window, no_gl_error, nodes, face_set, any_of, all_of, none_of");
+           "window, no_gl_error, nodes, face_set, quadric, any_of, all_of, none_of");
   std::set<std::string> allowed = {key, "at"};
   c.at = n.has("at") ? n["at"].id() : default_at;
   const Node v = n[key.c_str()];
@@ -362,15 +514,46 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       allowed.insert({"min", "max"});
       break;
     case K::face_set:
-      v.expect_keys({"faces", "face_sizes"});
+      v.expect_keys({"faces", "face_sizes", "outward_faces", "inward_faces"});
       if (auto f = v.get("faces")) c.faces = f->integer(1, 1 << 20);
+      if (auto f = v.get("outward_faces")) c.outward_faces = f->integer(0, 1 << 20);
+      if (auto f = v.get("inward_faces")) c.inward_faces = f->integer(0, 1 << 20);
       if (auto sz = v.get("face_sizes"))
         for (const Node& x : sz->items()) c.face_sizes.push_back(x.integer(3, 1 << 20));
       std::sort(c.face_sizes.begin(), c.face_sizes.end());
-      if (!c.faces && c.face_sizes.empty()) v.fail("give faces and/or face_sizes");
+      if (!c.faces && c.face_sizes.empty() && !c.outward_faces && !c.inward_faces)
+        v.fail("give faces, face_sizes, outward_faces and/or inward_faces");
       if (c.faces && !c.face_sizes.empty() && *c.faces != static_cast<int>(c.face_sizes.size()))
         v.fail("faces differs from the number of face_sizes");
       break;
+    case K::quadric: {
+      c.names = names_of(v, "GLU quadric call (gluSphere, gluCylinder, gluDisk, gluPartialDisk)",
+                         [](const std::string& s) { return kQuadrics.count(s) > 0; });
+      allowed.insert({"min", "max", "slices", "min_slices", "max_slices", "radii", "inner"});
+      if (n.has("slices") && (n.has("min_slices") || n.has("max_slices")))
+        n.fail("give \"slices\" or \"min_slices\"/\"max_slices\", not both");
+      if (n.has("slices")) c.min_slices = c.max_slices = n["slices"].integer(1, 1 << 20);
+      if (n.has("min_slices")) c.min_slices = n["min_slices"].integer(1, 1 << 20);
+      if (n.has("max_slices")) c.max_slices = n["max_slices"].integer(1, 1 << 20);
+      if (c.max_slices < c.min_slices) n.fail("max_slices is below min_slices");
+      const bool cylinders = std::all_of(c.names.begin(), c.names.end(),
+                                         [](const std::string& s) { return s == "gluCylinder"; });
+      const bool disks = std::all_of(c.names.begin(), c.names.end(), [](const std::string& s) {
+        return s == "gluDisk" || s == "gluPartialDisk";
+      });
+      if (n.has("radii")) {
+        c.radii = n["radii"].str();
+        if (!cylinders) n["radii"].fail("\"radii\" (base and top) is for gluCylinder only");
+        if (c.radii != "equal" && c.radii != "one_zero" && c.radii != "different")
+          n["radii"].fail("one of equal, one_zero, different");
+      }
+      if (n.has("inner")) {
+        c.inner = n["inner"].str();
+        if (!disks) n["inner"].fail("\"inner\" is for gluDisk and gluPartialDisk only");
+        if (c.inner != "zero" && c.inner != "positive") n["inner"].fail("one of zero, positive");
+      }
+      break;
+    }
     case K::any_of:
     case K::all_of:
     case K::none_of:
@@ -379,7 +562,8 @@ Condition parse_condition(const Node& n, const std::string& default_at) {
       break;
   }
   n.expect_keys(allowed);
-  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared || c.kind == K::nodes) {
+  if (c.kind == K::called || c.kind == K::begin_mode || c.kind == K::cleared ||
+      c.kind == K::nodes || c.kind == K::quadric) {
     c.min = n.integer_or("min", 1, 0, 1 << 30);
     if (n.has("max")) c.max = n["max"].integer(0, 1 << 30);
     if (c.max && *c.max < c.min) n.fail("max is below min");
@@ -403,6 +587,7 @@ ConditionResult evaluate(const Condition& c, const TraceView& v) {
     case K::no_gl_error: return no_error(c, v);
     case K::nodes: return counted(c, v, "nodes");
     case K::face_set: return face_set(c, v);
+    case K::quadric: return quadric(c, v);
     case K::any_of:
     case K::all_of:
     case K::none_of: {
@@ -436,7 +621,7 @@ Text describe(const Condition& c) {
     case K::called:
       return {"se apelează " + list(c.names, " / "), "calls " + list(c.names, " / ")};
     case K::begin_mode:
-      return {"glBegin cu " + list(c.names, " / "), "glBegin with " + list(c.names, " / ")};
+      return {"`glBegin` cu " + list(c.names, " / "), "`glBegin` with " + list(c.names, " / ")};
     case K::cleared:
       return {"glClear cu " + list(c.names), "glClear with " + list(c.names)};
     case K::enabled:
@@ -453,6 +638,10 @@ Text describe(const Condition& c) {
       return {"nodul VRML " + list(c.names, " / "), "VRML node " + list(c.names, " / ")};
     case K::face_set:
       return {"un IndexedFaceSet anume", "a given IndexedFaceSet"};
+    case K::quadric: {
+      const Text shape = quadric_shape(c);
+      return {"se desenează " + shape.ro, "draws " + shape.en};
+    }
     default: {
       Text t;
       for (const Condition& ch : c.children) t = Text::join(t, describe(ch), "; ");

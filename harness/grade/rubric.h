@@ -36,7 +36,9 @@ struct Condition {
     window,       // key of run.json window.display_mode ("depth", "double"), one of `values`
     no_gl_error,  // the GL error flag at `at` is GL_NO_ERROR
     nodes,        // VRML: names: node types; count in the scene summed, in [min, max]
-    face_set,     // VRML: some IndexedFaceSet has `faces` faces (of `face_sizes`, in any order)
+    face_set,     // VRML: some IndexedFaceSet has `faces` faces (of `face_sizes`, in any order,
+                  // `outward_faces` / `inward_faces` of them turned that way)
+    quadric,      // names: GLU quadric calls of the given shape (slices, radii), count in [min, max]
     any_of,
     all_of,
     none_of,
@@ -51,6 +53,11 @@ struct Condition {
   std::vector<Condition> children;      // any_of / all_of / none_of
   std::optional<int> faces;             // face_set
   std::vector<int> face_sizes;          // face_set, sorted
+  std::optional<int> outward_faces;     // face_set
+  std::optional<int> inward_faces;      // face_set
+  int min_slices = 0, max_slices = 1 << 30;  // quadric
+  std::string radii;                    // quadric, gluCylinder: "", equal, one_zero, different
+  std::string inner;                    // quadric, gluDisk/gluPartialDisk: "", zero, positive
   std::string at;                       // capture whose trace/state is read ("" = end of the run)
   std::string where;                    // key path in the rubric, for messages
 };
@@ -75,6 +82,7 @@ struct BehaviourSpec {
     components,  // capture a shows [min, max] separate drawn parts of min_px each
     shaded,      // the drawing of capture a has at least min levels of brightness (lit, not flat)
     area_ratio,  // drawn area of b / drawn area of a in [min, max]
+    fills,       // the drawing covers [min_fraction, max_fraction] of its own bounding box
   };
   Kind kind = Kind::moved;
   std::string a, b;  // captures (from, to)
