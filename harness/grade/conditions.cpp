@@ -91,8 +91,11 @@ std::string shown(const json& v) {
 const json* capture_entry(const TraceView& v, const std::string& name) {
   const int s = v.rubric ? v.rubric->scenario_of(name) : -1;
   if (s < 0 || s >= static_cast<int>(v.runs.size()) || !v.runs[s]) return nullptr;
-  const json& caps = v.runs[s]->contains("captures") ? (*v.runs[s])["captures"] : json::array();
-  for (const json& c : caps)
+  // Not `cond ? run["captures"] : json::array()`: that conditional is a copy, and the pointer
+  // returned would point into a temporary.
+  const json& run = *v.runs[s];
+  if (!run.contains("captures")) return nullptr;
+  for (const json& c : run["captures"])
     if (c.value("name", "") == name) return &c;
   return nullptr;
 }
