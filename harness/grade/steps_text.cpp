@@ -29,9 +29,11 @@ Text describe_step(const script::Step& step) {
     const std::string ro_b = b == "left" ? "stâng" : b == "right" ? "drept" : "din mijloc";
     return {"o tragere cu butonul " + ro_b, "a drag with the " + b + " button"};
   }
-  if (const auto* i = std::get_if<script::Idle>(&step))
+  if (const auto* i = std::get_if<script::Idle>(&step)) {
+    if (i->calls == 1) return {"un apel al funcției idle", "one call of the idle function"};
     return {std::to_string(i->calls) + " apeluri ale funcției idle",
             std::to_string(i->calls) + " calls of the idle function"};
+  }
   if (const auto* w = std::get_if<script::Wait>(&step))
     return {num(w->ms, Lang::ro) + " ms de animație", num(w->ms, Lang::en) + " ms of animation"};
   if (const auto* r = std::get_if<script::Resize>(&step)) {
