@@ -128,7 +128,8 @@ CheckReport check_rubric(const Rubric& r, const Environment& env, const std::str
                     short_hash(sha) + "): if the change is right, glgrade bless " + r.id);
         }
     }
-    const GradeResult self = grade(r, second, first);
+    const GradeOptions options = grade_options(r);
+    const GradeResult self = grade(r, second, first, options);
     if (self.score < self.max_score || self.verdict != "ok")
       problem("the reference gets " + num(self.score, Lang::en) + "/" + num(self.max_score, Lang::en) +
               " from its own rubric: loses " + lost_list(self));
@@ -144,7 +145,7 @@ CheckReport check_rubric(const Rubric& r, const Environment& env, const std::str
         problem(label + ": refused as bad input: " + e.what());
         continue;
       }
-      const GradeResult g = grade(r, runs, first);
+      const GradeResult g = grade(r, runs, first, options);
       ++rep.variants;
       if (g.verdict == "internal_error") {
         problem(label + ": grader fault: " + g.verdict_text.en);

@@ -128,6 +128,14 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   return runs;
 }
 
+GradeOptions grade_options(const Rubric& rubric) {
+  GradeOptions opts;
+  for (const Criterion& k : rubric.criteria)
+    if (const auto* im = std::get_if<ImageSpec>(&k.spec); im && !im->mask_path.empty())
+      opts.masks[k.id] = compare::load_rgba8(im->mask_path);
+  return opts;
+}
+
 Graded grade_submission(const Rubric& r, const std::vector<std::string>& files,
                         const std::string& out_dir, Lang lang, const Environment& env,
                         const Progress& progress) {
@@ -146,11 +154,7 @@ Graded grade_submission(const Rubric& r, const std::vector<std::string>& files,
   const double run_ms = ms_since(ts);
   if (progress) progress("comparing");
   const auto tg = std::chrono::steady_clock::now();
-  GradeOptions opts;
-  for (const Criterion& k : r.criteria)
-    if (const auto* im = std::get_if<ImageSpec>(&k.spec); im && !im->mask_path.empty())
-      opts.masks[k.id] = compare::load_rgba8(im->mask_path);
-  g.result = grade(r, submission, reference, opts);
+  g.result = grade(r, submission, reference, grade_options(r));
   const double grade_ms = ms_since(tg);
   const auto tw = std::chrono::steady_clock::now();
   g.grade_json = write_grade(out_dir, g.result, r, lang);

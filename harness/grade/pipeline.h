@@ -49,6 +49,9 @@ ScenarioRun load_run(const std::string& dir, nlohmann::json run_json);
 Runs run_scenarios(const Rubric& rubric, const std::vector<std::string>& files,
                    const std::string& out_dir, const Environment& env);
 
+// The options every grade of the rubric uses: its image criteria's care masks, loaded.
+GradeOptions grade_options(const Rubric& rubric);
+
 struct Graded {
   GradeResult result;
   nlohmann::ordered_json grade_json;
