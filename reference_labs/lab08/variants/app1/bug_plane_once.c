@@ -1,0 +1,64 @@
+/* Buggy variant of lab 8 app 1: the plane is given once, in myinit; the i key changes the array
+ * but glClipPlane copies the coefficients when it is called, so the lower cap never shows.
+ * Must lose lower_cap. */
+/*
+ * Laborator 8, Aplicatia 1: sfera taiata in jumatate de un singur plan
+ * orizontal de decupare. Tasta s: calota superioara (y >= 0);
+ * tasta i: calota inferioara (coeficientii inmultiti cu -1).
+ */
+#include "glos.h"
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/glaux.h>
+
+static GLdouble ecuatie[4] = {0.0, 1.0, 0.0, 0.0};
+
+void CALLBACK CalotaSuperioara(void) { ecuatie[1] = 1.0; }
+void CALLBACK CalotaInferioara(void) { ecuatie[1] = -1.0; }
+
+void CALLBACK display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+
+    glColor3f(1.0, 1.0, 1.0);
+    glPushMatrix();
+    glTranslatef(0.0, 0.0, -5.0);
+
+    glRotatef(90.0, 1.0, 0.0, 0.0);
+    auxWireSphere(1.0);
+    glPopMatrix();
+    glFlush();
+}
+
+void myinit(void)
+{
+    glShadeModel(GL_FLAT);
+    glPushMatrix();
+    glTranslatef(0.0, 0.0, -5.0);
+    glClipPlane(GL_CLIP_PLANE0, ecuatie);
+    glPopMatrix();
+    glEnable(GL_CLIP_PLANE0);
+}
+
+void CALLBACK myReshape(GLsizei w, GLsizei h)
+{
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(60.0, (GLfloat) w / (GLfloat) h, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+int main(int argc, char** argv)
+{
+    auxInitDisplayMode(AUX_SINGLE | AUX_RGB);
+    auxInitPosition(0, 0, 500, 500);
+    auxInitWindow("Decupare - calote");
+    myinit();
+    auxKeyFunc(AUX_s, CalotaSuperioara);
+    auxKeyFunc(AUX_i, CalotaInferioara);
+    auxReshapeFunc(myReshape);
+    auxMainLoop(display);
+    return(0);
+}
