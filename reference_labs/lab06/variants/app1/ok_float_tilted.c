@@ -1,0 +1,83 @@
+/* Correct variant of lab 6 app 1: float angles, each joint pushed on the matrix stack so the
+ * forearm is placed from the elbow, the scene seen from 35 degrees above, a green forearm, a
+ * wider window (the grader fixes the size). Must get full marks. */
+#include "glos.h"
+
+#include <GL/gl.h>
+#include <GL/glu.h>
+#include <GL/glaux.h>
+
+static GLfloat shoulder = 0, elbow = 0;
+static GLfloat shoulderFS = 0, elbowFS = 0;
+
+void CALLBACK elbowAdd(void) { elbow = elbow + 5.0f; }
+void CALLBACK elbowSubtract(void) { elbow = elbow - 5.0f; }
+void CALLBACK shoulderAdd(void) { shoulder = shoulder + 5.0f; }
+void CALLBACK shoulderSubtract(void) { shoulder = shoulder - 5.0f; }
+void CALLBACK shoulderFata(void) { shoulderFS = shoulderFS + 10.0f; }
+void CALLBACK shoulderSpate(void) { shoulderFS = shoulderFS - 10.0f; }
+void CALLBACK elbowFata(void) { elbowFS = elbowFS + 10.0f; }
+void CALLBACK elbowSpate(void) { elbowFS = elbowFS - 10.0f; }
+
+void CALLBACK display(void)
+{
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColor3f(1.0, 1.0, 1.0);
+
+    glPushMatrix();
+    /* ordinea logica: Tx(1), Ry(fata-spate), Rz(umar), Tx(-1) -> apelate invers */
+    glTranslatef(-1.0, 0.0, 0.0);
+    glRotatef((GLfloat) shoulderFS, 0.0, 1.0, 0.0);
+    glRotatef((GLfloat) shoulder, 0.0, 0.0, 1.0);
+    glTranslatef(1.0, 0.0, 0.0);
+    glColor3f(1.0, 1.0, 1.0);
+    auxWireBox(2.0, 0.4, 1.0);    /* bratul */
+
+    glPushMatrix();
+    glTranslatef(1.0, 0.0, 0.0);
+    glRotatef((GLfloat) elbowFS, 0.0, 1.0, 0.0);
+    glRotatef((GLfloat) elbow, 0.0, 0.0, 1.0);
+    glTranslatef(1.0, 0.0, 0.0);
+    glColor3f(0.0, 1.0, 0.0);
+    auxWireBox(2.0, 0.4, 1.0);    /* antebratul */
+    glPopMatrix();
+
+    glPopMatrix();
+    glFlush();
+}
+
+void myinit(void)
+{
+    glShadeModel(GL_FLAT);
+}
+
+void CALLBACK myReshape(GLsizei w, GLsizei h)
+{
+    glViewport(0, 0, w, h);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    gluPerspective(65.0, (GLfloat) w / (GLfloat) h, 1.0, 20.0);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0.0, 0.0, -5.0);
+    glRotatef(35.0, 1.0, 0.0, 0.0);
+}
+
+int main(int argc, char** argv)
+{
+    auxInitDisplayMode(AUX_SINGLE | AUX_RGBA);
+    auxInitPosition(0, 0, 600, 400);
+    auxInitWindow("Robot");
+    myinit();
+    auxKeyFunc(AUX_LEFT, shoulderSubtract);
+    auxKeyFunc(AUX_RIGHT, shoulderAdd);
+    auxKeyFunc(AUX_UP, elbowAdd);
+    auxKeyFunc(AUX_DOWN, elbowSubtract);
+    auxKeyFunc(AUX_a, shoulderFata);
+    auxKeyFunc(AUX_d, shoulderSpate);
+    auxKeyFunc(AUX_w, elbowFata);
+    auxKeyFunc(AUX_s, elbowSpate);
+    auxReshapeFunc(myReshape);
+    auxMainLoop(display);
+    return(0);
+}
