@@ -236,7 +236,10 @@ void add_findings(const Pair& p, const Settings& s, Result& r) {
     r.findings.push_back(f);
   }
   const bool only_shift = r.findings.size() == 1 && r.findings[0].kind == FindingKind::kShifted;
-  if (r.findings.empty() || (only_shift && left > s.max_mismatch_ratio * r.compared_pixels)) {
+  // A mismatch on another gate (IoU, SSIM, FLIP) with no pixel over the threshold is told by
+  // the summary; "0 pixels differ" would only contradict it.
+  if (p.dev.errors > 0 &&
+      (r.findings.empty() || (only_shift && left > s.max_mismatch_ratio * r.compared_pixels))) {
     r.findings.push_back({FindingKind::kDifferent, p.dev.errors});
   }
 }

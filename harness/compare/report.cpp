@@ -1,5 +1,6 @@
 #include "harness/compare/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -93,12 +94,32 @@ std::string summary(const Result& r, Language lang) {
     case Status::kMatch:
       s = en ? "matches the reference" : "corespunde referinței";
       break;
-    case Status::kMismatch:
-      s = en ? "does not match the reference (" + number(100 * r.mismatch_ratio, 2, lang) +
-                   "% of pixels differ)"
-             : "nu corespunde referinței (" + number(100 * r.mismatch_ratio, 2, lang) +
-                   "% din pixeli diferă)";
+    case Status::kMismatch: {
+      // Say which gates failed: with a colour-blind threshold only the IoU gate can fail, and
+      // "0.00% of pixels differ" alone would read as a match.
+      auto failed = [&r](const char* gate) {
+        return std::find(r.failed_gates.begin(), r.failed_gates.end(), gate) !=
+               r.failed_gates.end();
+      };
+      std::vector<std::string> why;
+      if (failed("mismatch_ratio") || r.failed_gates.empty())
+        why.push_back(en ? number(100 * r.mismatch_ratio, 2, lang) + "% of pixels differ"
+                         : number(100 * r.mismatch_ratio, 2, lang) + "% din pixeli diferă");
+      if (failed("iou"))
+        why.push_back(en ? "the drawn areas overlap only " + number(100 * r.iou, 1, lang) + "%"
+                         : "zonele desenate se suprapun doar " + number(100 * r.iou, 1, lang) +
+                               "%");
+      if (failed("ssim"))
+        why.push_back(en ? "structural similarity (SSIM) only " + number(r.ssim, 3, lang)
+                         : "similaritatea structurală (SSIM) doar " + number(r.ssim, 3, lang));
+      if (failed("flip_mean"))
+        why.push_back(en ? "visible difference (FLIP) " + number(r.flip_mean, 3, lang)
+                         : "diferența vizibilă (FLIP) " + number(r.flip_mean, 3, lang));
+      std::string joined;
+      for (const std::string& w : why) joined += (joined.empty() ? "" : "; ") + w;
+      s = (en ? "does not match the reference (" : "nu corespunde referinței (") + joined + ")";
       break;
+    }
   }
   for (const Finding& f : r.findings) s += "; " + describe(f, lang);
   return s;

@@ -47,6 +47,30 @@ TEST(Report, MissingObjectSummaryGivesThePixelCount) {
   EXPECT_NE(summary(r, Language::kRomanian).find("obiect lipsă: " + px), std::string::npos);
 }
 
+TEST(Report, MismatchOnTheIouGateAloneSaysSoNotOnlyThatNoPixelDiffers) {
+  synth::Shapes missing;
+  missing.with_ball = false;
+  Settings s;
+  s.evidence = false;
+  s.threshold.fill(255);  // colour-blind: no pixel can differ, only the IoU gate can fail
+  s.min_iou = 0.999;
+  const Result r = compare_images(synth::frame(), synth::frame(missing), s).result;
+  ASSERT_EQ(r.status, Status::kMismatch);
+  ASSERT_EQ(r.failed_gates, std::vector<std::string>{"iou"});
+  const std::string en = summary(r, Language::kEnglish), ro = summary(r, Language::kRomanian);
+  EXPECT_NE(en.find("the drawn areas overlap only"), std::string::npos) << en;
+  EXPECT_EQ(en.find("% of pixels differ"), std::string::npos) << en;
+  EXPECT_EQ(en.find("0 pixels differ"), std::string::npos) << en;
+  EXPECT_NE(ro.find("zonele desenate se suprapun doar"), std::string::npos) << ro;
+}
+
+TEST(Report, MismatchOnThePixelRatioStillGivesThePercentage) {
+  const Result r = run(synth::frame(), synth::frame({}, {107, 75}));
+  ASSERT_EQ(r.failed_gates, std::vector<std::string>{"mismatch_ratio"});
+  EXPECT_NE(summary(r, Language::kEnglish).find("% of pixels differ)"), std::string::npos);
+  EXPECT_EQ(summary(r, Language::kEnglish).find("overlap"), std::string::npos);
+}
+
 TEST(Report, RomanianUsesDecimalComma) {
   Finding f{FindingKind::kScaled};
   f.scale_x = f.scale_y = 1.25;
