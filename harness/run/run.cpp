@@ -17,6 +17,7 @@
 
 #include "build/compile.h"
 #include "build/includes.h"
+#include "build/renames.h"
 #include "pool.h"
 #include "report.h"
 #include "results.h"
@@ -103,6 +104,7 @@ void give_program(sandbox::Process* runner, bool pooled, bool tcc, const Staged&
             {"wrap_list", v.runtime + "/wrap.rsp"},
             {"script", v.box + "/script.json"},
             {"program", st.main_name},
+            {"renames", st.renames},
             {"so", so}};
   if (pooled) runner->restart_wall_clock();
   send_line(runner->stdin_fd(), "program " + p.dump() + "\n");
@@ -123,7 +125,8 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   if (!res.compile || res.compile->value("type", "") != "compiled") {
     if (res.compile)
-      *why = res.compile->value("diagnostics", "");
+      *why = st.for_student(
+          build::tidy_diagnostics(res.compile->value("diagnostics", ""), {v.include, v.runtime}));
     else
       *why = std::string("the in-memory compile did not finish: ") + sandbox::to_string(r.verdict) +
              (r.detail.empty() ? "" : " (" + r.detail + ")");
@@ -143,6 +146,10 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   sandbox::Process* proc = runner_for(warm, &started, st, v, o);
   const auto tc = std::chrono::steady_clock::now();
   build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
+  if (!st.renames.empty()) {
+    std::ofstream(st.work + "/" + build::kRenamesHeader) << build::renames_header(st.renames);
+    req.renames = v.box + "/" + build::kRenamesHeader;
+  }
   build::Toolchain tc_view{v.include, v.runtime + "/pch", v.runtime};
   sandbox::Spec cspec = base_spec(v, st.work, o.install, Writes::build_folder, o.policy);
   cspec.limits = o.limits.compile;
@@ -151,7 +158,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   json& c = j["compile"];
   c["ok"] = b.ok;
   c["compiler"] = "gcc";
-  c["diagnostics"] = b.diagnostics;
+  c["diagnostics"] = st.for_student(b.diagnostics);
   c["diagnostics_truncated"] = b.diagnostics_truncated;
   c["step"] = step_json(b.step);
   if (!b.ok) {
@@ -179,6 +186,20 @@ json run_vrml(json j, const Staged& st, const View& v, const Options& o, double 
   return finish(std::move(j), r, res, o, staging_ms, 0.0, run_ms, t0);
 }
 
+// The output folder, made (with its parents) and tried with a file, before anything runs: one
+// that cannot be made or written is the caller's input, not a fault of the grader.
+void prepare_out_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError("--out " + dir + ": cannot create the folder: " + ec.message());
+  std::string probe = dir + "/.glgrade-write-test-XXXXXX";
+  int fd = ::mkstemp(probe.data());
+  if (fd < 0)
+    throw InputError("--out " + dir + ": cannot write into the folder: " + std::strerror(errno));
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
 }  // namespace
 
 StepLimits::StepLimits() {
@@ -196,20 +217,24 @@ json run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool scene = std::any_of(o.files.begin(), o.files.end(),
                                  [](const std::string& f) { return build::extension(f) == "wrl"; });
+  prepare_out_dir(o.out_dir);  // InputError
   std::unique_ptr<WarmRunner> warm = o.pool && !scene ? o.pool->take() : nullptr;
   Staged st = stage(o.files, o.install.include_dir, warm ? warm->work : "");  // InputError
   if (warm) warm->work.clear();  // the Staged owns the folder now
   const double staging_ms = ms_since(t0);
   if (o.compiler == build::Compiler::tcc && !st.vrml && !st.tcc_unsuitable.empty())
     throw InputError("--compiler tcc cannot build this submission: " + st.tcc_unsuitable);
-  fs::create_directories(o.out_dir);
 
   json j;
-  j["program"] = st.main_name;
-  j["files"] = st.names;
+  j["program"] = st.student_name(st.main_name);
+  json files = json::array();
+  for (const auto& n : st.file_names) files.push_back(n.student);
+  j["files"] = files;
+  j["file_names"] = st.file_names_json();
   j["kind"] = st.vrml ? "vrml" : "glaux";
   j["script"] = script::to_json(o.script);
   j["include_fixes"] = st.include_fixes;
+  j["renames"] = st.renames;
   {
     std::ofstream s(st.work + "/script.json");
     s << script::to_json(o.script).dump();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "box.h"
+#include "tests/common/host_accounting.h"
 
 namespace glgrade::hostile {
 namespace {
@@ -42,7 +43,9 @@ TEST(Hostile, InfiniteLoop) {
   Result r = box.run("loop", {}, l);
   EXPECT_EQ(r.verdict, Verdict::time_limit) << describe(r);
   EXPECT_NE(r.detail.find("CPU"), std::string::npos) << describe(r);
-  EXPECT_LT(r.wall_seconds, 4);
+  // Stopped at its CPU limit, not later: CPU time, which the machine's load does not stretch
+  // (a wall-time bound failed at 4.4 s on a loaded machine).
+  EXPECT_LT(r.cpu_seconds, 1.6) << describe(r);
   EXPECT_EQ(processes_of_uid(box.uid()), 0);
 }
 
@@ -85,7 +88,8 @@ int main() {
   Result r = box.run("mem", {}, l);
   EXPECT_EQ(r.verdict, Verdict::memory_limit) << describe(r);
   EXPECT_LE(r.peak_memory_bytes, (128ull << 20) + (4 << 20)) << describe(r);
-  EXPECT_EQ(r.memory_accounting, "cgroup1");
+  // cgroup1 or cgroup2, whichever this host has: the bound above held under it.
+  EXPECT_EQ(r.memory_accounting, glgrade::host::host_memory_accounting());
   EXPECT_EQ(processes_of_uid(box.uid()), 0);
 }
 

@@ -4,8 +4,13 @@
 // is stuck inside one of its callbacks (a display() that loops with Sleep, lab 7 variant 2):
 // the clock pumps the script whenever it moves. Event steps (keys, mouse, idle, resize) need the
 // program back in the event loop; a program that keeps them waiting for kStuckMs of virtual time
-// is reported as stuck. The current step stays current until it has fully run, so a capture is
-// never taken before the idle calls or events that precede it.
+// is reported as stuck; `settle` waits for that return on purpose, within its own bound. The
+// current step stays current until it has fully run, so a capture is never taken before the idle
+// calls or events that precede it.
+//
+// Nothing is played before the window shows the program's first frame: a clock read in main
+// (start = GetTickCount() before auxMainLoop) or at the top of the first display moves the
+// clock, but the first capture is still of what that display drew.
 #include <algorithm>
 
 #include "runtime.h"
@@ -30,7 +35,10 @@ std::optional<double> g_wait_target;
 std::vector<Armed> g_armed;
 bool g_done = false;
 bool g_pumping = false;
+bool g_started =
+    false;  // the event loop's start-up display is done, or the program waits for a key
 double g_blocked_since = -1;
+std::optional<double> g_settle_since;
 int g_held_buttons = 0;
 
 Armed* armed_for(size_t step) {
@@ -48,6 +56,17 @@ void mark_script_done() {
 
 void note_returned_to_loop() {
   g_blocked_since = -1;
+}
+
+// The window shows something of the program's: the start-up display, or a frame it presented
+// itself (a program that draws from main, or a display() that never returns).
+bool started() {
+  return g_started || frames_presented() > 0;
+}
+
+[[noreturn]] void end_stuck(const std::string& message) {
+  send({{"type", "stuck"}, {"virtual_ms", now_ms()}, {"step", g_idx + 1}, {"message", message}});
+  finish_run(0);
 }
 
 void redraw_if(bool handled) {
@@ -148,19 +167,28 @@ void pump(bool in_callback) {
       g_pumping = true;
       continue;
     }
+    if (const auto* w = std::get_if<Settle>(&st)) {
+      if (!in_callback) {  // back in the event loop: settled
+        g_settle_since.reset();
+        ++g_idx;
+        continue;
+      }
+      if (!g_settle_since) g_settle_since = now_ms();
+      if (now_ms() - *g_settle_since > w->max_ms)
+        end_stuck("the program stayed inside one of its callbacks for more than " +
+                  std::to_string(static_cast<long>(w->max_ms)) +
+                  " ms of virtual time: script step " + std::to_string(g_idx + 1) +
+                  " (settle) waited for it to return to the event loop");
+      break;
+    }
     // An event step: only the event loop can deliver it.
     if (in_callback) {
       if (g_blocked_since < 0) g_blocked_since = now_ms();
-      if (now_ms() - g_blocked_since > kStuckMs) {
-        send({{"type", "stuck"},
-              {"virtual_ms", now_ms()},
-              {"step", g_idx + 1},
-              {"message",
-               "the program stayed inside one of its callbacks for 60 s of virtual "
-               "time without returning to the event loop, so script step " +
-                   std::to_string(g_idx + 1) + " could not be delivered"}});
-        finish_run(0);
-      }
+      if (now_ms() - g_blocked_since > kStuckMs)
+        end_stuck(
+            "the program stayed inside one of its callbacks for 60 s of virtual time without "
+            "returning to the event loop, so script step " +
+            std::to_string(g_idx + 1) + " could not be delivered");
       break;
     }
     g_pumping = false;
@@ -201,6 +229,7 @@ void mark_done_on_quit() {
 }
 
 void take_due_captures(double to) {
+  if (!started()) return;  // what the window shows then is taken once it shows something
   for (Armed& a : g_armed) {
     if (a.taken || !(a.at_ms < to)) continue;
     a.taken = true;
@@ -228,10 +257,16 @@ void run_main_loop() {
   call_reshape();
   call_display();
   note_returned_to_loop();
+  g_started = true;
   pump(false);
 }
 
 void pump_in_callback() {
+  if (started()) pump(true);
+}
+
+void pump_waiting_for_input() {
+  g_started = true;
   pump(true);
 }
 
