@@ -2,6 +2,9 @@
  * Laborator 7, Aplicatia 3, varianta 2: acelasi cub (adancime, fete fata
  * eliminate, eroarea corectata, functia deseneazaCub), rotit dintr-o bucla
  * in display() cu Sleep(70). Bucla blocheaza aplicatia pana se termina.
+ * Vizualizarea din cub.c (rotatiile de 30 si -40 de grade) e data in myReshape,
+ * ca rotatia din bucla (glPushMatrix/glRotatef/glPopMatrix) sa porneasca din
+ * pozitia cubului din cub.c.
  */
 #include "glos.h"
 
@@ -88,6 +91,8 @@ void CALLBACK myReshape(GLsizei w, GLsizei h)
                 1.0 * (GLfloat)w / (GLfloat)h, -1.0, 1.0, -10.0, 10.0);
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
+    glRotatef(30.0, 1.0, 0.0, 0.0);   /* vizualizarea din cub.c */
+    glRotatef(-40.0, 0.0, 1.0, 0.0);
 }
 
 void main(void)

@@ -154,6 +154,26 @@ TEST(VirtualTimeTest, SettleLetsALoopInsideDisplayRunToItsEndBeforeTheNextStep) 
   EXPECT_EQ(r.run["captures"][1]["virtual_ms"], 30 * 70.0);
 }
 
+// The manual's own loop (lab 7, variant 2) sleeps before glFlush: frame i is drawn at 70 * i and
+// flushed at 70 * (i + 1). The window first shows frame 0 at 70 ms; a capture due before then
+// waited for that frame and must not get frame 1, drawn right after it.
+TEST(VirtualTimeTest, EarlyCaptureOfASleepThenFlushLoopIsItsFirstFrame) {
+  Program p;
+  p.files["cub.c"] =
+      "#include \"glos.h\"\n#include <GL/glaux.h>\n"
+      "void CALLBACK display(void) { int i;\n"
+      "  for (i = 0; i < 30; i++) { glClearColor(i * 8 / 255.0f, 0, 0, 1);"
+      " glClear(GL_COLOR_BUFFER_BIT); Sleep(70); glFlush(); }\n}\n"
+      "void main(void) { auxInitDisplayMode(AUX_SINGLE | AUX_RGB); auxInitPosition(0,0,40,40);\n"
+      "  auxInitWindow(\"anim\"); auxMainLoop(display); }\n";
+  p.script = json::parse(R"({"steps": [{"capture": "first", "at_ms": 35},
+      {"capture": "t1000", "at_ms": 1000}, {"settle": {"max_ms": 60000}}, {"key": "ESCAPE"}]})");
+  RunOut r = run(p);
+  ASSERT_EQ(r.run["outcome"], "finished") << r.run.dump(1);
+  EXPECT_EQ(r.frames.at("first").at(1, 1)[0], 0);
+  EXPECT_EQ(r.frames.at("t1000").at(1, 1)[0], 14 * 8);  // frame 14 is drawn from 980 ms
+}
+
 TEST(VirtualTimeTest, SettleInTheEventLoopAlreadyIsDoneAtOnce) {
   Program p;
   p.files["idle.c"] = std::string("#include <GL/glaux.h>\n#include <stdio.h>\n") + kIdleCounter;

@@ -237,6 +237,13 @@ void take_due_captures(double to) {
   }
 }
 
+void on_frame_presented() {
+  // A display() that loops and never returns has just presented its first frame: the at_ms
+  // captures that fell due while it drew were waiting for this frame, so take them now, before
+  // the loop clears it for the next one (the manual's loop sleeps before glFlush).
+  if (!g_started && frames_presented() == 1) take_due_captures(now_ms());
+}
+
 void take_capture(const std::string& name, double at_ms) {
   const Image& img = visible();
   nlohmann::json state = window_open() ? trace::state_snapshot() : nlohmann::json::object();

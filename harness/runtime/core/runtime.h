@@ -97,6 +97,8 @@ void mark_done_on_quit();       // auxQuit on the script's last step ends the sc
 void take_capture(const std::string& name, double at_ms);
 // Takes the armed at_ms captures the clock leaves behind as it moves to `to`.
 void take_due_captures(double to);
+// The program presented a frame (glFlush/glFinish single-buffered, auxSwapBuffers).
+void on_frame_presented();
 
 // --- ending the run (runner) ---
 [[noreturn]] void finish_run(int exit_code);  // sends "end", exits the process

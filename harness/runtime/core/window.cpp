@@ -182,6 +182,7 @@ void swap_buffers() {
   read_framebuffer(g_front);
   ++g_frames;
   g_visible_since = now_ms();
+  on_frame_presented();
 }
 
 void on_flush(bool) {
@@ -189,6 +190,7 @@ void on_flush(bool) {
   ++g_frames;
   g_flushed_in_display = true;
   g_visible_since = now_ms();
+  on_frame_presented();
 }
 
 void end_of_display() {
