@@ -91,8 +91,9 @@ std::string shown(const json& v) {
 const json* capture_entry(const TraceView& v, const std::string& name) {
   const int s = v.rubric ? v.rubric->scenario_of(name) : -1;
   if (s < 0 || s >= static_cast<int>(v.runs.size()) || !v.runs[s]) return nullptr;
-  const json& caps = v.runs[s]->contains("captures") ? (*v.runs[s])["captures"] : json::array();
-  for (const json& c : caps)
+  // Iterate the run's own array: a pointer into a temporary copy would dangle on return.
+  if (!v.runs[s]->contains("captures")) return nullptr;
+  for (const json& c : (*v.runs[s])["captures"])
     if (c.value("name", "") == name) return &c;
   return nullptr;
 }
