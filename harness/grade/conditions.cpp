@@ -54,13 +54,23 @@ bool gl_token(const std::string& s) {
   return std::regex_match(s, re);
 }
 
-// The value at a dotted path of the snapshot ("depth.func", "texture.wrap_s"), or null.
+// The value at a dotted path of the snapshot ("depth.func", "texture.wrap_s"), or null. A number
+// indexes an array: "lights.GL_LIGHT0.position.3" is w (0 directional, 1 positional).
 const json* at_path(const json& root, const std::string& path) {
   const json* v = &root;
   std::size_t start = 0;
   while (start <= path.size()) {
     const std::size_t dot = path.find('.', start);
     const std::string key = path.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (v->is_array() && !key.empty() && key.size() < 6 &&
+        std::all_of(key.begin(), key.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+      const std::size_t i = std::stoul(key);
+      if (i >= v->size()) return nullptr;
+      v = &(*v)[i];
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+      continue;
+    }
     if (!v->is_object() || !v->contains(key)) return nullptr;
     v = &(*v)[key];
     if (dot == std::string::npos) break;

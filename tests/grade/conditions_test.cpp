@@ -60,5 +60,26 @@ TEST(TraceCondition, EnabledIsReadAtTheNamedCapture) {
   EXPECT_FALSE(f.eval({{"enabled", "GL_DEPTH_TEST"}, {"at", "second"}}).holds);
 }
 
+TEST(TraceCondition, NumberInAStatePathIndexesAnArray) {
+  const Fixture f({"first", "second"});
+  EXPECT_TRUE(
+      f.eval({{"state", "material.front.diffuse.0"}, {"equals", 0.5}, {"at", "second"}}).holds);
+  EXPECT_FALSE(
+      f.eval({{"state", "material.front.diffuse.0"}, {"equals", 0.25}, {"at", "second"}}).holds);
+  const ConditionResult w =
+      f.eval({{"state", "material.front.diffuse.3"}, {"equals", 1.0}, {"at", "first"}});
+  EXPECT_TRUE(w.holds) << w.observed.en;
+  EXPECT_EQ(w.figure, 1.0);
+}
+
+TEST(TraceCondition, IndexPastTheEndOfAnArrayCannotBeRead) {
+  const Fixture f({"first"});
+  const ConditionResult r =
+      f.eval({{"state", "material.front.diffuse.4"}, {"equals", 1.0}, {"at", "first"}});
+  EXPECT_FALSE(r.holds);
+  EXPECT_NE(r.observed.en.find("could not be read"), std::string::npos) << r.observed.en;
+  EXPECT_FALSE(f.eval({{"state", "material.front.0"}, {"equals", 1.0}, {"at", "first"}}).holds);
+}
+
 }  // namespace
 }  // namespace glgrade::grade
