@@ -243,6 +243,9 @@ ConditionResult state(const Condition& c, const TraceView& v) {
   else
     r.observed = {where_ro + " este " + shown(*got) + ", se așteaptă " + want,
                   where_en + " is " + shown(*got) + ", expected " + want};
+  if (!r.holds)
+    r.forbidden_ok = {where_ro + " este " + shown(*got) + ", nu " + want,
+                      where_en + " is " + shown(*got) + ", not " + want};
   return r;
 }
 

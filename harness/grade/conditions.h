@@ -25,6 +25,9 @@ struct ConditionResult {
   bool holds = false;
   Text observed;          // what the program did, in words ("`gluCylinder` is never called")
   nlohmann::json figure;  // the value read (a count, a state value)
+  // How a condition that does not hold reads where it was forbidden, when `observed` would
+  // say "expected" ("`depth.func` is `GL_LESS`, not `GL_GREATER`"); empty: `observed` reads well.
+  Text forbidden_ok;
 };
 
 ConditionResult evaluate(const Condition& c, const TraceView& view);

@@ -18,6 +18,7 @@ void grade_trace(const TraceSpec& spec, const TraceView& view, CriterionResult& 
     figures.push_back({{"where", c.where}, {"holds", ok}, {"value", r.figure}});
     Text said = r.observed;
     if (forbidden && !ok) said = {"nepermis aici: " + r.observed.ro, "not allowed here: " + r.observed.en};
+    if (forbidden && ok && !r.forbidden_ok.empty()) said = r.forbidden_ok;
     (ok ? right : wrong) = Text::join(ok ? right : wrong, said, "; ");
   };
   for (const Condition& c : spec.require) note(c, false);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "harness/grade/criteria.h"
 #include "harness/grade/rubric.h"
 
 namespace glgrade::grade {
@@ -79,6 +80,31 @@ TEST(TraceCondition, IndexPastTheEndOfAnArrayCannotBeRead) {
   EXPECT_FALSE(r.holds);
   EXPECT_NE(r.observed.en.find("could not be read"), std::string::npos) << r.observed.en;
   EXPECT_FALSE(f.eval({{"state", "material.front.0"}, {"equals", 1.0}, {"at", "first"}}).holds);
+}
+
+TEST(TraceCriterion, ForbiddenStateThatDoesNotHoldReadsAsNotThatValue) {
+  const Fixture f({"first"});
+  const json forbid = {{"state", "material.front.diffuse"}, {"equals", {0.8, 0.8, 0.8, 1.0}}};
+  TraceSpec spec;
+  spec.forbid.push_back(parse_condition(Node(forbid, "test.json", "forbid[0]"), "first"));
+  CriterionResult out;
+  out.max_points = 1;
+  grade_trace(spec, TraceView{{&f.run}, &f.rubric}, out);
+  EXPECT_EQ(out.status, Status::passed);
+  EXPECT_EQ(out.feedback.en.find("expected"), std::string::npos) << out.feedback.en;
+  EXPECT_NE(out.feedback.en.find("not `[0.8,0.8,0.8,1.0]`"), std::string::npos) << out.feedback.en;
+}
+
+TEST(TraceCriterion, ForbiddenStateThatHoldsIsLost) {
+  const Fixture f({"first"});
+  const json forbid = {{"state", "material.front.diffuse"}, {"equals", {0.25, 0.2, 0.3, 1.0}}};
+  TraceSpec spec;
+  spec.forbid.push_back(parse_condition(Node(forbid, "test.json", "forbid[0]"), "first"));
+  CriterionResult out;
+  out.max_points = 1;
+  grade_trace(spec, TraceView{{&f.run}, &f.rubric}, out);
+  EXPECT_EQ(out.status, Status::failed);
+  EXPECT_NE(out.feedback.en.find("Not allowed here"), std::string::npos) << out.feedback.en;
 }
 
 }  // namespace
