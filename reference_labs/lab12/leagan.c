@@ -1,7 +1,8 @@
 /*
  * Laborator 12: un leagan din cilindri (GLU) si paralelipipede (GLAUX).
  * Fiecare element are alta culoare (GL_COLOR_MATERIAL), scena este iluminata
- * si rotita global ca sa fie vazuta de sus. Leaganul se balanseaza singur
+ * si rotita global ca sa fie vazuta de sus (rotatia face parte din transformarea
+ * de vizualizare, in myReshape). Leaganul se balanseaza singur
  * (auxIdleFunc, dublu buffer); SPACE opreste/porneste miscarea, sagetile
  * stanga/dreapta il imping cand este oprit.
  */
@@ -59,8 +60,6 @@ void CALLBACK display(void)
 
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glPushMatrix();
-    glRotatef(55.0, 1.0, 0.0, 0.0);          /* scena vazuta de sus */
-    glRotatef(-30.0, 0.0, 1.0, 0.0);
 
     /* talpa: doua paralelipipede pe sol */
     glColor3f(0.2, 0.6, 0.2);
@@ -133,6 +132,9 @@ void CALLBACK myReshape(GLsizei w, GLsizei h)
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glTranslatef(0.0, 0.0, -8.0);
+    /* transformarea de vizualizare: scena rotita global, vazuta de sus */
+    glRotatef(55.0, 1.0, 0.0, 0.0);
+    glRotatef(-30.0, 0.0, 1.0, 0.0);
 }
 
 int main(int argc, char** argv)
