@@ -8,16 +8,21 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include "contact_sheet.h"
 
 extern char** environ;
 
@@ -97,11 +102,13 @@ std::string safe_name(const std::string& rel) {
   return s;
 }
 
-// compiler: "" for glgrade's own choice (tcc for C), or a --compiler value.
-RunResult run_glgrade(const Program& p, const std::string& compiler = "") {
+// compiler: "" for glgrade's own choice (tcc for C), or a --compiler value; `tag` keeps the
+// output folder apart from another test's run of the same program.
+RunResult run_glgrade(const Program& p, const std::string& compiler = "",
+                      const std::string& tag = "") {
   RunResult r;
   r.out = fs::path(testing::TempDir()) / "glgrade_labs" /
-          (safe_name(p.rel) + (compiler.empty() ? "" : "_" + compiler));
+          (safe_name(p.rel) + (compiler.empty() ? "" : "_" + compiler) + tag);
   fs::remove_all(r.out);
   fs::create_directories(r.out);
   std::vector<std::string> args = {GLGRADE_BIN, "run", p.source.string()};
@@ -406,6 +413,35 @@ TEST(ReferenceLabsProbe, SleepLoopInDisplayAnimatesInVirtualTime) {
   EXPECT_NE(a, b);
   EXPECT_NE(b, c);
   EXPECT_NE(a, c);
+  // `settle` waits for the loop's end whatever its length: 501 frames of Sleep(70).
+  EXPECT_NE(capture_sha(r, "last"), c);
+  for (const auto& cap : r.report["captures"])
+    if (cap.value("name", "") == "last") EXPECT_EQ(cap.value("virtual_ms", 0.0), 501 * 70.0);
+}
+
+TEST(ReferenceLabsProbe, ColourKeysMakeTheConeRedAndWrapTheSpheresBlue) {
+  const RunResult r = run_glgrade(program("lab09/app4_cone_colormat.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 500x500, x and y in [-2.5, 2.5]: the cone's axis at x = -0.75 (pixel 175), the sphere's
+  // centre at (0.75, 0) (pixel (325, 250)); probes on the lit sides, off the highlights.
+  const Rgb grey = pixel(r, "initial", 175, 250), red = pixel(r, "cone_red", 175, 250);
+  EXPECT_LT(std::abs(grey.r - grey.g), 10) << grey;
+  EXPECT_GT(red.r, red.g + 40) << "0.5 + 5 x 0.1 is red at full, not wrapped to 0: " << red;
+  EXPECT_GT(red.r, red.b + 40) << red;
+  const Rgb blue = pixel(r, "cone_red", 310, 230);
+  const Rgb wrapped = pixel(r, "sphere_blue_wrapped", 310, 230);
+  EXPECT_GT(blue.b, blue.r + 60) << blue;
+  EXPECT_LT(wrapped.b, wrapped.r + 10) << "three presses past 0.8 wrap blue to 0: " << wrapped;
+}
+
+TEST(ReferenceLabsProbe, ColormatRedKeyAddsRedToTheGreySphere) {
+  const RunResult r = run_glgrade(program("lab09/colormat.c"));
+  ASSERT_TRUE(r.report.is_object()) << describe(r);
+  // 500x500, [-1.5, 1.5]: world (0.06, 0.12) is on the sphere's lit side, off the highlight.
+  const Rgb grey = pixel(r, "initial", 260, 230), red = pixel(r, "more_red", 260, 230);
+  EXPECT_LT(std::abs(grey.r - grey.b), 10) << grey;
+  EXPECT_GT(red.r, red.g + 40) << red;
+  EXPECT_GT(red.r, red.b + 40) << red;
 }
 
 TEST(ReferenceLabsProbe, ClickSwapsTheTransparentCubeAndTheSphereAndBack) {
@@ -441,6 +477,67 @@ TEST(ReferenceLabsTrace, QuadricsProgramCallsEachGluShapeItDraws) {
   EXPECT_GE(calls.value("gluPartialDisk", 0), 2) << calls;
   EXPECT_GE(calls.value("gluSphere", 0), 1) << calls;
   EXPECT_EQ(calls.value("glBegin", 0), 0) << "the quadrics program has no glBegin of its own";
+}
+
+}  // namespace
+
+namespace {
+
+// Every capture of every reference program on one labelled sheet, kept in the build folder as
+// tests/labs/reference_captures.png: looking at it is how a capture that does not show what its
+// name says gets noticed (lab09/app4_cone_colormat.c's "cone_red" was a cyan cone). Missing
+// captures are crossed out on the sheet and fail here.
+TEST(ReferenceLabsContactSheet, ShowsEveryCaptureOfEveryProgramLabelled) {
+  const std::vector<Program> programs = discover();
+  ASSERT_FALSE(programs.empty());
+  std::vector<std::vector<glgrade::testing::Tile>> per_program(programs.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; (i = next++) < programs.size();) {
+      const RunResult r = run_glgrade(programs[i], "", "_sheet");
+      for (const std::string& name : script_captures(read_json(programs[i].script)))
+        per_program[i].push_back(
+            {programs[i].rel, name, cv::imread(capture_file(r, name).string(), cv::IMREAD_COLOR)});
+    }
+  };
+  std::thread helper(work);
+  work();
+  helper.join();
+  std::vector<glgrade::testing::Tile> tiles;
+  for (auto& t : per_program) tiles.insert(tiles.end(), t.begin(), t.end());
+  for (const auto& t : tiles) EXPECT_FALSE(t.image.empty()) << t.title << ": " << t.caption;
+  const cv::Mat sheet = glgrade::testing::contact_sheet(tiles);
+  ASSERT_TRUE(cv::imwrite(CONTACT_SHEET_PNG, sheet)) << CONTACT_SHEET_PNG;
+  EXPECT_EQ(cv::imread(CONTACT_SHEET_PNG).size(), sheet.size());
+  std::cout << "contact sheet: " << CONTACT_SHEET_PNG << " (" << tiles.size() << " captures of "
+            << programs.size() << " programs)\n";
+}
+
+TEST(ContactSheet, EachLabStartsARowAndEveryTileIsInItsCellWithItsLabel) {
+  auto solid = [](int r, int g, int b) { return cv::Mat(40, 80, CV_8UC3, cv::Scalar(b, g, r)); };
+  const std::vector<glgrade::testing::Tile> tiles = {{"lab02/a.c", "one", solid(255, 0, 0)},
+                                                     {"lab02/a.c", "two", solid(0, 255, 0)},
+                                                     {"lab03/b.c", "three", solid(0, 0, 255)},
+                                                     {"lab03/b.c", "gone", cv::Mat()}};
+  glgrade::testing::SheetLayout l;
+  l.cell = 100;
+  l.columns = 3;
+  const cv::Mat s = glgrade::testing::contact_sheet(tiles, l);
+  ASSERT_EQ(s.cols, 300);
+  ASSERT_EQ(s.rows, 2 * (100 + l.label_px));  // lab03 starts the second row
+  auto at = [&](int x, int y) {
+    const auto v = s.at<cv::Vec3b>(y, x);
+    return Rgb{v[2], v[1], v[0]};
+  };
+  EXPECT_TRUE(near(at(50, 50), 255, 0, 0, 0)) << at(50, 50);  // scaled, centred
+  EXPECT_TRUE(near(at(150, 50), 0, 255, 0, 0)) << at(150, 50);
+  EXPECT_TRUE(near(at(50, 130 + 50), 0, 0, 255, 0)) << at(50, 130 + 50);
+  EXPECT_TRUE(near(at(250, 50), 96, 96, 96, 0)) << "the third cell of lab02's row is empty";
+  EXPECT_TRUE(near(at(150, 180), 255, 0, 0, 40)) << "the missing capture is crossed out in red";
+  int label = 0;  // white text under the first cell
+  for (int y = 100; y < 130; ++y)
+    for (int x = 0; x < 100; ++x) label += at(x, y).r > 200 && at(x, y).g > 200;
+  EXPECT_GT(label, 20);
 }
 
 }  // namespace
