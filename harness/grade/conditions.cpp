@@ -240,12 +240,16 @@ ConditionResult state(const Condition& c, const TraceView& v) {
                         [&](const json& w) { return value_matches(*got, w, c.tolerance); });
   if (r.holds)
     r.observed = {where_ro + " este " + shown(*got), where_en + " is " + shown(*got)};
-  else
-    r.observed = {where_ro + " este " + shown(*got) + ", se așteaptă " + want,
-                  where_en + " is " + shown(*got) + ", expected " + want};
+  // A tolerance is part of what is expected: "expected `1.6` ± 1.45", not "expected `1.6`".
+  const Text within = c.tolerance > 0 ? Text{" ± " + num(c.tolerance, Lang::ro, 4),
+                                             " ± " + num(c.tolerance, Lang::en, 4)}
+                                      : Text{};
   if (!r.holds)
-    r.forbidden_ok = {where_ro + " este " + shown(*got) + ", nu " + want,
-                      where_en + " is " + shown(*got) + ", not " + want};
+    r.observed = {where_ro + " este " + shown(*got) + ", se așteaptă " + want + within.ro,
+                  where_en + " is " + shown(*got) + ", expected " + want + within.en};
+  if (!r.holds)
+    r.forbidden_ok = {where_ro + " este " + shown(*got) + ", nu " + want + within.ro,
+                      where_en + " is " + shown(*got) + ", not " + want + within.en};
   return r;
 }
 

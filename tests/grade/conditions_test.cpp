@@ -95,6 +95,16 @@ TEST_F(ConditionsTest, StateValuesWithOneOfAndTolerance) {
   EXPECT_FALSE(eval(R"({"state": "current_color", "equals": [1, 0.52, 0, 1], "tolerance": 0.01, "at": "first"})").holds);
 }
 
+TEST_F(ConditionsTest, AMissedToleranceIsSaidWithTheExpectedValue) {
+  const ConditionResult far =
+      eval(R"({"state": "current_color.1", "equals": 0.2, "tolerance": 0.25, "at": "first"})");
+  EXPECT_FALSE(far.holds);
+  EXPECT_EQ(far.observed.en, "`current_color.1` at capture `first` is `0.5`, expected `0.2` ± 0.25");
+  EXPECT_EQ(far.observed.ro, "`current_color.1` la captura `first` este `0.5`, se așteaptă `0.2` ± 0,25");
+  EXPECT_TRUE(
+      eval(R"({"state": "current_color.1", "equals": 0.2, "tolerance": 0.3, "at": "first"})").holds);
+}
+
 TEST_F(ConditionsTest, ANumberInAStatePathIndexesAnArray) {
   EXPECT_TRUE(eval(R"({"state": "current_color.1", "equals": 0.5, "at": "first"})").holds);
   EXPECT_FALSE(eval(R"({"state": "current_color.1", "equals": 1.0, "at": "first"})").holds);
