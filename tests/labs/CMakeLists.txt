@@ -9,6 +9,7 @@ target_include_directories(labs_corpus_test PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(labs_corpus_test PRIVATE
   GLGRADE_BIN="$<TARGET_FILE:glgrade>"
   REFERENCE_LABS_DIR="${CMAKE_SOURCE_DIR}/reference_labs"
+  TESTS_LABS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   # The contact sheet of every reference capture, kept after the tests to be looked at.
   CONTACT_SHEET_PNG="${CMAKE_CURRENT_BINARY_DIR}/reference_captures.png")
 add_dependencies(labs_corpus_test glgrade)
