@@ -74,6 +74,8 @@ struct StepEvents {
   double operator()(const Idle& i) const { return i.calls; }
   double operator()(const Wait&) const { return 0; }  // counted as time in events()
   double operator()(const Resize&) const { return 1; }
+  // The program's own sleeps move the clock; no idle call is made while it settles.
+  double operator()(const Settle&) const { return 0; }
 };
 
 struct EventCount {
