@@ -19,6 +19,7 @@ void grade_trace(const TraceSpec& spec, const TraceView& view, CriterionResult& 
     figures.push_back({{"where", c.where}, {"holds", ok}, {"value", r.figure}});
     Text said = r.observed;
     if (forbidden && !ok) said = {"nepermis aici: " + r.observed.ro, "not allowed here: " + r.observed.en};
+    if (forbidden && ok && !r.forbidden_ok.empty()) said = r.forbidden_ok;
     Text& into = ok ? right : wrong;
     // Conditions about one call each say what the program drew ("the program draws
     // gluCylinder(...), ..."): said once, not once per condition.

@@ -4,6 +4,7 @@
 
 #include "fixtures.h"
 #include "harness/grade/conditions.h"
+#include "harness/grade/criteria.h"
 
 namespace glgrade::grade {
 namespace {
@@ -92,6 +93,61 @@ TEST_F(ConditionsTest, StateValuesWithOneOfAndTolerance) {
   EXPECT_TRUE(eval(R"({"state": "depth.func", "one_of": ["GL_LESS", "GL_LEQUAL"], "at": "first"})").holds);
   EXPECT_TRUE(eval(R"({"state": "current_color", "equals": [1, 0.52, 0, 1], "tolerance": 0.03, "at": "first"})").holds);
   EXPECT_FALSE(eval(R"({"state": "current_color", "equals": [1, 0.52, 0, 1], "tolerance": 0.01, "at": "first"})").holds);
+}
+
+TEST_F(ConditionsTest, AMissedToleranceIsSaidWithTheExpectedValue) {
+  const ConditionResult far =
+      eval(R"({"state": "current_color.1", "equals": 0.2, "tolerance": 0.25, "at": "first"})");
+  EXPECT_FALSE(far.holds);
+  EXPECT_EQ(far.observed.en, "`current_color.1` at capture `first` is `0.5`, expected `0.2` ± 0.25");
+  EXPECT_EQ(far.observed.ro, "`current_color.1` la captura `first` este `0.5`, se așteaptă `0.2` ± 0,25");
+  EXPECT_TRUE(
+      eval(R"({"state": "current_color.1", "equals": 0.2, "tolerance": 0.3, "at": "first"})").holds);
+}
+
+TEST_F(ConditionsTest, ANumberInAStatePathIndexesAnArray) {
+  EXPECT_TRUE(eval(R"({"state": "current_color.1", "equals": 0.5, "at": "first"})").holds);
+  EXPECT_FALSE(eval(R"({"state": "current_color.1", "equals": 1.0, "at": "first"})").holds);
+  const ConditionResult w = eval(R"({"state": "current_color.3", "equals": 1, "at": "rotated"})");
+  EXPECT_TRUE(w.holds) << w.observed.en;
+  EXPECT_EQ(w.figure, 1.0);
+}
+
+TEST_F(ConditionsTest, AnIndexPastTheEndOrIntoAnObjectCannotBeRead) {
+  const ConditionResult past = eval(R"({"state": "current_color.4", "equals": 1, "at": "first"})");
+  EXPECT_FALSE(past.holds);
+  EXPECT_NE(past.observed.en.find("could not be read"), std::string::npos) << past.observed.en;
+  EXPECT_FALSE(eval(R"({"state": "depth.0", "equals": "GL_LESS", "at": "first"})").holds);
+}
+
+TEST_F(ConditionsTest, AStateThatDoesNotHoldSaysHowItReadsWhenForbidden) {
+  const ConditionResult r =
+      eval(R"({"state": "depth.func", "equals": "GL_GREATER", "at": "first"})");
+  EXPECT_FALSE(r.holds);
+  EXPECT_NE(r.forbidden_ok.en.find("is `GL_LESS`, not `GL_GREATER`"), std::string::npos)
+      << r.forbidden_ok.en;
+  EXPECT_TRUE(
+      eval(R"({"state": "depth.func", "equals": "GL_LESS", "at": "first"})").forbidden_ok.empty());
+}
+
+TEST_F(ConditionsTest, AForbiddenStateThatDoesNotHoldPassesWithoutSayingExpected) {
+  const json forbid = json::parse(R"({"state": "depth.func", "equals": "GL_GREATER"})");
+  TraceSpec spec;
+  spec.forbid.push_back(parse_condition(Node(forbid, "t.json", "forbid[0]"), "first"));
+  CriterionResult passed;
+  passed.max_points = 1;
+  grade_trace(spec, view, passed);
+  EXPECT_EQ(passed.status, Status::passed);
+  EXPECT_EQ(passed.feedback.en.find("expected"), std::string::npos) << passed.feedback.en;
+  EXPECT_NE(passed.feedback.en.find("not `GL_GREATER`"), std::string::npos) << passed.feedback.en;
+
+  TraceSpec held;
+  held.forbid.push_back(parse_condition(Node(forbid, "t.json", "forbid[0]"), "rotated"));
+  CriterionResult lost;
+  lost.max_points = 1;
+  grade_trace(held, view, lost);
+  EXPECT_EQ(lost.status, Status::failed);
+  EXPECT_NE(lost.feedback.en.find("Not allowed here"), std::string::npos) << lost.feedback.en;
 }
 
 TEST_F(ConditionsTest, WindowModeAndGlErrors) {
