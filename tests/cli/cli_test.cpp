@@ -33,7 +33,9 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& name) {
-  fs::path d = fs::path(::testing::TempDir()) / "glgrade_cli" / name;
+  // One folder per test process: ctest -j runs this file's tests side by side, and a shared
+  // folder would be removed under a neighbour's feet.
+  fs::path d = fs::path(::testing::TempDir()) / ("glgrade_cli." + std::to_string(getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

@@ -78,9 +78,9 @@ void CALLBACK display(void)
 
 void CALLBACK IdleFunction(void)
 {
+    Sleep(70);
     i = (i + 1) % 360;
     display();
-    Sleep(70);
 }
 
 void CALLBACK myReshape(GLsizei w, GLsizei h)
