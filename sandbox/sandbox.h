@@ -88,7 +88,10 @@ struct Policy {
 class Process {
  public:
   virtual ~Process() = default;
-  virtual int stdin_fd() = 0;  // -1 unless Spec::stdin_pipe; close it to send EOF
+  virtual int stdin_fd() = 0;  // -1 unless Spec::stdin_pipe; write the child's input there
+  // Sends EOF: closes stdin_fd() once. Never ::close(stdin_fd()) yourself: the Process closes it
+  // again when it goes, and in a threaded host that second close takes another run's pipe.
+  virtual void close_stdin() = 0;
   virtual Result wait() = 0;   // blocks; collects outputs and enforces wall time
   // Wall time counts from now (before wait()): a runner started ahead of time, waiting in a
   // pool, is timed from when it is given its program. CPU time is never reset.

@@ -42,7 +42,8 @@ sandbox::Spec base_spec(const View& v, const std::string& work, const Install& i
   return s;
 }
 
-void send_line(int fd, const std::string& line) {
+void send_line(sandbox::Process& to, const std::string& line) {
+  const int fd = to.stdin_fd();
   sigset_t pipe_set, old;
   sigemptyset(&pipe_set);
   sigaddset(&pipe_set, SIGPIPE);
@@ -53,7 +54,7 @@ void send_line(int fd, const std::string& line) {
     sigtimedwait(&pipe_set, nullptr, &zero);  // consume the pending SIGPIPE
   }
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  ::close(fd);
+  to.close_stdin();
 }
 
 sandbox::Spec runner_spec(const View& v, const std::string& work, const Install& in,

@@ -31,9 +31,10 @@ sandbox::Spec base_spec(const View& v, const std::string& work, const Install& i
 sandbox::Spec runner_spec(const View& v, const std::string& work, const Install& in,
                           const sandbox::Policy& p, const sandbox::Limits& limits);
 
-// Writes `line` and closes the pipe. The runner may already be gone (it crashed at start-up, or
-// a limit killed it): the write must not raise SIGPIPE in the host, and the runner's result
-// then says what happened.
-void send_line(int fd, const std::string& line);
+// Writes `line` to the step's stdin and closes it (through the Process, which would otherwise
+// close the number again later: in a threaded host, another run's pipe by then). The runner may
+// already be gone (it crashed at start-up, or a limit killed it): the write must not raise
+// SIGPIPE in the host, and the runner's result then says what happened.
+void send_line(sandbox::Process& to, const std::string& line);
 
 }  // namespace glgrade::run
