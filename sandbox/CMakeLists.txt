@@ -8,6 +8,7 @@ add_library(glgrade_sandbox STATIC
   launcher.cpp
   mounts.cpp
   namespaces.cpp
+  privilege.cpp
   rlimits.cpp
   safe_read.cpp
   seccomp.cpp

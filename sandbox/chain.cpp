@@ -9,6 +9,7 @@
 #include "sandbox/launch.h"
 #include "sandbox/mounts.h"
 #include "sandbox/namespaces.h"
+#include "sandbox/privilege.h"
 #include "sandbox/seccomp.h"
 
 namespace glgrade::sandbox {
@@ -74,7 +75,7 @@ Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   Prepared p;
   p.sandboxed = true;
   start_availability_probe();
-  if (::geteuid() != 0) {
+  if (!can_switch_uid()) {
     p.setup_error = "sandbox unavailable: " + check_available();
     return p;
   }
@@ -121,11 +122,7 @@ namespace {
 std::shared_future<std::string>& probe() {
   static std::shared_future<std::string> f =
       std::async(std::launch::async, []() -> std::string {
-        if (::geteuid() != 0)
-          return "the sandbox runs each slot as its own UID and needs root to switch to it "
-                 "(running "
-                 "as uid " +
-                 std::to_string(::geteuid()) + ")";
+        if (std::string why = why_cannot_switch_uid(); !why.empty()) return why;
         std::string err;
         if (seccomp_program(&err).empty()) return "cannot build the seccomp filter: " + err;
         return probe_namespaces(slot_uid(0), static_cast<gid_t>(slot_uid(0)));

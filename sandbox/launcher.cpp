@@ -15,6 +15,7 @@
 #include <cstring>
 
 #include "sandbox/launch.h"
+#include "sandbox/privilege.h"
 #include "sandbox/verdict.h"
 
 namespace glgrade::sandbox {
@@ -87,6 +88,7 @@ struct ChildArgs {
     if (::setgroups(0, nullptr) != 0) child_fail(err_fd, 5, errno);
     if (::setresgid(a.gid, a.gid, a.gid) != 0) child_fail(err_fd, 5, errno);
     if (::setresuid(a.uid, a.uid, a.uid) != 0) child_fail(err_fd, 5, errno);
+    if (int e = drop_all_capabilities()) child_fail(err_fd, 5, e);
   }
   if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) child_fail(err_fd, 6, errno);
   // After the UID change, which clears it; the host dying takes the step with it.

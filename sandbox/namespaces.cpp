@@ -10,6 +10,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "sandbox/privilege.h"
+
 namespace glgrade::sandbox {
 
 void append_namespace_args(std::vector<std::string>* a) {
@@ -32,8 +34,9 @@ std::string probe_namespaces(uid_t uid, gid_t gid) {
     ::dup2(devnull, 1);
     ::dup2(err[1], 2);
     ::syscall(SYS_close_range, 3, ~0u, 0);
-    if (getuid() == 0 && uid != 0) {
-      if (::setgroups(0, nullptr) || ::setresgid(gid, gid, gid) || ::setresuid(uid, uid, uid)) {
+    if (can_switch_uid() && uid != ::geteuid()) {
+      if (::setgroups(0, nullptr) || ::setresgid(gid, gid, gid) || ::setresuid(uid, uid, uid) ||
+          drop_all_capabilities() != 0) {
         _exit(126);
       }
     }

@@ -1,5 +1,6 @@
 add_executable(glgrade_sandbox_tests
   launcher_test.cpp
+  privilege_test.cpp
   upload_names_test.cpp
   verdict_test.cpp
 )
