@@ -21,17 +21,17 @@ RUN useradd --system --home-dir /var/lib/glgrade --create-home --shell /usr/sbin
 # Dockerfile says on any machine. The binaries keep compiled-in paths to the source tree
 # (rubrics/, server/web/, the runtime's headers), so source and build stay at /opt/glgrade.
 # A ccache mounted at /ccache (podman build -v ...) is used if present; CCACHE_BASEDIR makes its
-# keys relative, so a developer's cache of another checkout hits.
+# keys relative, so a developer's cache of another checkout hits. The tests and benchmarks are
+# left out (CI runs them; here they would double the build).
 COPY . /opt/glgrade
 WORKDIR /opt/glgrade
 RUN if [ -w /ccache ]; then export CCACHE_DIR=/ccache CCACHE_BASEDIR=/opt/glgrade CCACHE_NOHASHDIR=1; \
     else export CCACHE_DISABLE=1; fi \
- && cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+ && cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLGRADE_SKIP="tests;bench" \
  && ninja -C build \
  && (ccache -s 2>/dev/null | grep -iE 'hits|misses' || true) \
  && find build -name '*.o' -delete
 
-VOLUME /var/lib/glgrade
 EXPOSE 8080
 # Starts as root only to give the service user its cgroups, then drops to `glgrade` with
 # CAP_SETUID/CAP_SETGID/CAP_KILL alone (docker/entrypoint.sh). The `db` service of compose.yaml

@@ -18,20 +18,26 @@ B=http://127.0.0.1:$GLGRADE_PORT
 compose() { podman-compose -p "$project" -f "$here/compose.yaml" "$@"; }
 fail() {
   echo "smoke: FAILED: $*" >&2
+  cat "$log" >&2
   for c in $(podman ps -a --filter "label=io.podman.compose.project=$project" --format '{{.Names}}'); do
     echo "--- logs of $c" >&2
     podman logs --tail 30 "$c" >&2 || true
   done
   exit 1
 }
-teardown() { compose down -v >/dev/null 2>&1 || true; }
-trap teardown EXIT
+log=$(mktemp)
+teardown() {
+  compose down -v >/dev/null 2>&1 || true
+  # podman-compose 1.0.3 leaves the project's network behind.
+  podman network rm -f "${project}_default" >/dev/null 2>&1 || true
+}
+trap 'teardown; rm -f "$log"' EXIT
 json() { python3 -c 'import json,sys; d=json.load(sys.stdin); print(eval(sys.argv[1], {}, {"d": d}))' "$1"; }
 now() { date +%s.%N; }
 
 teardown
 t_up=$(now)
-compose up -d >/dev/null
+compose up -d >"$log" 2>&1 || fail "podman-compose up"
 for _ in $(seq 240); do
   curl -sf "$B/healthz" >/dev/null 2>&1 && break
   sleep 0.5
@@ -67,7 +73,18 @@ case "$boxed" in
 esac
 curl -sf "$B/api/v1/submissions/$id/feedback?lang=en" "${auth[@]}" | grep -q . || fail "no feedback"
 
+# The service runs as the user glgrade with CAP_SETUID, CAP_SETGID and CAP_KILL only (0xe0).
+for svc in api worker-1; do
+  st=$(podman exec "${project}_${svc}_1" cat /proc/1/status) || fail "cannot look into $svc"
+  uid=$(awk '/^Uid:/ {print $2}' <<<"$st")
+  capeff=$(awk '/^CapEff:/ {print $2}' <<<"$st")
+  capbnd=$(awk '/^CapBnd:/ {print $2}' <<<"$st")
+  [ "$uid" != 0 ] && [ "$capeff" = 00000000000000e0 ] && [ "$capbnd" = 00000000000000e0 ] ||
+    fail "$svc runs as uid $uid with CapEff $capeff, CapBnd $capbnd (expected non-root, e0, e0)"
+done
+
 printf 'smoke: OK  submission %s: (score, max, verdict) = %s; run (isolation, accounting) = %s\n' \
   "$id" "$score" "$boxed"
+printf 'smoke: api and worker-1 run as uid %s with CapEff=CapBnd=%s (SETUID, SETGID, KILL)\n' "$uid" "$capeff"
 printf 'smoke: up -> API answering %.1f s; submitted -> graded %.1f s\n' \
   "$(awk "BEGIN{print $t_ready - $t_up}")" "$(awk "BEGIN{print $t_graded - $t_sub}")"
