@@ -23,10 +23,13 @@ fi
 for g in $groups; do
   [ -d "$g" ] || { warn "$g is missing: no per-step cgroup there"; continue; }
   case ",$(findmnt -no OPTIONS "$g")," in
-    *,ro,*) mount -o remount,rw,bind "$g" 2>/dev/null ||
-      warn "cannot make $g writable (needs --cap-add SYS_ADMIN): steps get rlimits instead" ;;
+    *,ro,*) if ! mount -o remount,rw,bind "$g" 2>/dev/null; then
+      warn "$g is read-only and cannot be remounted (needs --cap-add SYS_ADMIN):" \
+        "steps get rlimits instead of cgroups"
+      continue
+    fi ;;
   esac
-  chown "$user" "$g" 2>/dev/null || warn "cannot give $g to $user (needs --cap-add CHOWN)"
+  err=$(chown "$user" "$g" 2>&1) || warn "cannot give $g to $user: $err"
   if [ "$g" = /sys/fs/cgroup ]; then
     # cgroup v2: the service enables controllers for its children here (untested: this
     # machine is cgroup v1, see docker/README.md).
