@@ -14,6 +14,14 @@ namespace {
 const std::string kReference = "reference_labs/lab02/app1_patrat.c";
 const std::string kSwapped = "reference_labs/lab02/variants/app1/bug_up_down_swapped.c";
 
+// The course's list holds every rubric of rubrics/: find one by its id, not by its place.
+json listed(const json& list, const std::string& id) {
+  for (const json& a : list)
+    if (a.value("id", "") == id) return a;
+  ADD_FAILURE() << id << " is not in the list of assignments";
+  return json::object();
+}
+
 std::string shared_cache() {
   static const std::string dir = temp_dir("refcache");
   return dir;
@@ -90,8 +98,8 @@ TEST_P(ApiTest, AStudentSubmitsAndReadsTheGradeFramesAndFeedback) {
   EXPECT_EQ(mine[0]["id"], id);
   const json list = ana.get_json("/api/v1/assignments");
   ASSERT_FALSE(list.empty());
-  EXPECT_EQ(list[0]["mine"]["best"]["score"], 10);
-  EXPECT_EQ(list[0]["mine"]["submissions"], 1);
+  EXPECT_EQ(listed(list, "lab02/app1")["mine"]["best"]["score"], 10);
+  EXPECT_EQ(listed(list, "lab02/app1")["mine"]["submissions"], 1);
   const json one = ana.get_json("/api/v1/courses/sgc/assignments/lab02/app1");
   EXPECT_FALSE(one["statement"]["ro"].get<std::string>().empty());
   EXPECT_EQ(one["criteria"].size(), 5u);
@@ -340,7 +348,7 @@ TEST_P(ApiTest, ADeadlineMarksLateSubmissionsWithoutRefusingThem) {
       200);
   auto t = ana.submit({{"patrat.c", read_source(kReference) + "\n"}});
   EXPECT_EQ(json::parse(t->body)["late"], false);
-  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["deadline_at"], "2998-12-31T22:00:00Z");
+  EXPECT_EQ(listed(ana.get_json("/api/v1/assignments"), "lab02/app1")["deadline_at"], "2998-12-31T22:00:00Z");
 }
 
 TEST_P(ApiTest, AnIdenticalResubmissionReusesTheGrade) {
@@ -458,11 +466,11 @@ TEST_P(ApiTest, ARubricChangeIsCheckedPublishedAndRegradesWithTheNewVersion) {
   ASSERT_EQ(draft["frames"].size(), 4u);
   EXPECT_EQ(teacher.get(draft["frames"][0]["url"].get<std::string>())->status, 200);
   EXPECT_EQ(ana.get(draft["frames"][0]["url"].get<std::string>())->status, 403);
-  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["points"], 10) << "not live before publishing";
+  EXPECT_EQ(listed(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 10) << "not live before publishing";
   r = teacher.post_json(draft["publish"].get<std::string>(), json::object());
   ASSERT_EQ(r->status, 200) << r->body;
   EXPECT_EQ(json::parse(r->body)["rubric_version"], draft["draft"]);
-  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["points"], 12);
+  EXPECT_EQ(listed(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 12);
   EXPECT_EQ(ana.get_json("/api/v1/submissions/" + std::to_string(id))["max_score"], 10)
       << "a grade stays as it was until re-graded";
   ASSERT_EQ(teacher.post_json("/api/v1/courses/sgc/assignments/lab02/app1/regrade", json::object())
