@@ -40,8 +40,9 @@ struct Options {
   int workers = 2;       // per process
   int worker_procs = 0;  // 0: the workers are serve's own; else that many `glgrade worker`
   std::string db = "sqlite";
-  std::string cache;    // a reference cache kept between runs ("" = the run's own, cold)
-  double idle_s = 5;    // settle time before the idle memory is read
+  std::string cache;  // a reference cache kept between runs ("" = the run's own, cold)
+  double idle_s = 5;  // settle time before the idle memory is read
+  std::vector<std::string> serve_args;  // more options of every serve and worker process
   int slot_base = 500;  // sandbox slots clear of the test suites' (a shared machine)
   std::string label;
 };
@@ -248,6 +249,8 @@ int main(int argc, char** argv) {
   app.add_option("--slot-base", o.slot_base, "first sandbox slot (UID 61000 + slot)")
       ->capture_default_str();
   app.add_option("--label", o.label);
+  app.add_option("--server-arg", o.serve_args, "an option for glgrade serve/worker (repeatable)")
+      ->allow_extra_args(false);
   CLI11_PARSE(app, argc, argv);
   if (o.db == "sqlite" && o.worker_procs > 0) {
     std::fprintf(stderr, "--worker-procs needs --db postgresql\n");
@@ -269,13 +272,22 @@ int main(int argc, char** argv) {
                                      "--slot-base",
                                      std::to_string(o.slot_base)};
     if (!url.empty()) args.insert(args.end(), {"--db", url});
+    args.insert(args.end(), o.serve_args.begin(), o.serve_args.end());
     test::ChildProcess serve(args);
     std::vector<std::unique_ptr<test::ChildProcess>> workers;
-    for (int k = 0; k < o.worker_procs; ++k)
-      workers.push_back(std::make_unique<test::ChildProcess>(std::vector<std::string>{
-          "worker", "--db", url, "--data",
-          make_data_dir(tmp, "worker" + std::to_string(k), o.cache), "--workers",
-          std::to_string(o.workers), "--slot-base", std::to_string(o.slot_base + (k + 1) * 64)}));
+    for (int k = 0; k < o.worker_procs; ++k) {
+      std::vector<std::string> wargs = {"worker",
+                                        "--db",
+                                        url,
+                                        "--data",
+                                        make_data_dir(tmp, "worker" + std::to_string(k), o.cache),
+                                        "--workers",
+                                        std::to_string(o.workers),
+                                        "--slot-base",
+                                        std::to_string(o.slot_base + (k + 1) * 64)};
+      wargs.insert(wargs.end(), o.serve_args.begin(), o.serve_args.end());
+      workers.push_back(std::make_unique<test::ChildProcess>(wargs));
+    }
     o.burst.port = serve.port();
     test::Http admin(serve.port());
     admin.login("admin", test::kAdminPassword);
