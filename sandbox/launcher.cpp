@@ -136,6 +136,10 @@ class ProcessImpl final : public Process {
   }
 
   int stdin_fd() override { return stdin_fd_; }
+  void close_stdin() override {
+    if (stdin_fd_ >= 0) ::close(stdin_fd_);
+    stdin_fd_ = -1;
+  }
   void restart_wall_clock() override { start_ = Clock::now(); }
 
   Result wait() override {

@@ -88,7 +88,11 @@ struct Policy {
 class Process {
  public:
   virtual ~Process() = default;
-  virtual int stdin_fd() = 0;  // -1 unless Spec::stdin_pipe; close it to send EOF
+  virtual int stdin_fd() = 0;  // -1 unless Spec::stdin_pipe (or after close_stdin)
+  // Sends EOF. The one way to close stdin_fd(): the Process closes it again otherwise, and in a
+  // process with several runs at once (the service's workers) that second close hit another
+  // run's descriptor of the same number.
+  virtual void close_stdin() = 0;
   virtual Result wait() = 0;   // blocks; collects outputs and enforces wall time
   // Wall time counts from now (before wait()): a runner started ahead of time, waiting in a
   // pool, is timed from when it is given its program. CPU time is never reset.

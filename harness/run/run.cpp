@@ -108,6 +108,7 @@ void give_program(sandbox::Process* runner, bool pooled, bool tcc, const Staged&
             {"so", so}};
   if (pooled) runner->restart_wall_clock();
   send_line(runner->stdin_fd(), "program " + p.dump() + "\n");
+  runner->close_stdin();
 }
 
 // A whole run of a tcc-compiling runner: it compiles, then runs. Empty if tcc did not build the
@@ -162,7 +163,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   c["diagnostics_truncated"] = b.diagnostics_truncated;
   c["step"] = step_json(b.step);
   if (!b.ok) {
-    ::close(proc->stdin_fd());  // the runner sees EOF and leaves
+    proc->close_stdin();  // the runner sees EOF and leaves
     proc->wait();
     return compile_failure(std::move(j), b, compile_ms, ms_since(t0));
   }

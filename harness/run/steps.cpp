@@ -53,7 +53,6 @@ void send_line(int fd, const std::string& line) {
     sigtimedwait(&pipe_set, nullptr, &zero);  // consume the pending SIGPIPE
   }
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  ::close(fd);
 }
 
 sandbox::Spec runner_spec(const View& v, const std::string& work, const Install& in,

@@ -31,9 +31,9 @@ sandbox::Spec base_spec(const View& v, const std::string& work, const Install& i
 sandbox::Spec runner_spec(const View& v, const std::string& work, const Install& in,
                           const sandbox::Policy& p, const sandbox::Limits& limits);
 
-// Writes `line` and closes the pipe. The runner may already be gone (it crashed at start-up, or
-// a limit killed it): the write must not raise SIGPIPE in the host, and the runner's result
-// then says what happened.
+// Writes `line`; the caller then closes the pipe with Process::close_stdin. The runner may
+// already be gone (it crashed at start-up, or a limit killed it): the write must not raise
+// SIGPIPE in the host, and the runner's result then says what happened.
 void send_line(int fd, const std::string& line);
 
 }  // namespace glgrade::run

@@ -1,5 +1,6 @@
 // The launcher's mechanics, through the unsafe_none isolation (a plain child with rlimits) and
 // the box: descriptors, environment, stdin, caps, the wall clock, accounting.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -69,6 +70,23 @@ TEST(Launcher, StdinPipeDeliversALineSentAfterLaunch) {
     Result r = proc->wait();
     EXPECT_EQ(r.outputs[0].data, "got go /work/student.so\n");
   }
+}
+
+// The service grades in several threads at once: a descriptor closed twice (once to send EOF,
+// once when the Process ends) was another run's pipe by then, whose runner then saw EOF.
+TEST(Launcher, ClosingStdinLeavesADescriptorOpenedAfterwardsAlone) {
+  Spec s = shell("cat >/dev/null; echo done");
+  s.stdin_pipe = true;
+  auto proc = start(s, kUnsafe);
+  const int was = proc->stdin_fd();
+  proc->close_stdin();
+  EXPECT_EQ(proc->stdin_fd(), -1);
+  const int other = ::open("/dev/null", O_RDONLY | O_CLOEXEC);  // takes the freed number
+  ASSERT_EQ(other, was);
+  EXPECT_EQ(proc->wait().outputs[0].data, "done\n");
+  proc.reset();
+  EXPECT_NE(::fcntl(other, F_GETFD), -1) << "the Process closed a descriptor it no longer owned";
+  ::close(other);
 }
 
 TEST(Launcher, NoStdinPipeMeansEmptyStdin) {
