@@ -19,10 +19,6 @@ struct Config {
   std::string web_dir;      // static pages ("" = the source tree's server/web/)
   bool serve_api = true;    // false: a worker process only (`glgrade worker`)
   int workers = 2;          // grading threads in this process, each with a warm runner
-  // Nice value of the grading threads and of what they start (compilers, runners): under a
-  // burst the API's threads come first, so that a POST or a status poll does not queue behind
-  // the CPU-bound grading for the cores (bench/server: p99 latency while the workers are busy).
-  int worker_nice = 10;
   int slot_base = 0;        // first sandbox slot of this process (several on one machine)
   bool no_sandbox = false;  // only for a developer's own programs
   int lease_seconds = 60;   // a job's lease; renewed every third of it while grading

@@ -29,11 +29,6 @@ void add_common(CLI::App& app, Config& c, std::string& listen) {
       ->envname("GLGRADE_WORKERS")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
-  app.add_option("--worker-nice", c.worker_nice,
-                 "nice value of grading (0: the same priority as the API)")
-      ->envname("GLGRADE_WORKER_NICE")
-      ->check(CLI::Range(0, 19))
-      ->capture_default_str();
   app.add_option("--slot-base", c.slot_base,
                  "first sandbox slot (several processes on one machine)")
       ->envname("GLGRADE_SLOT_BASE")

@@ -1,12 +1,9 @@
 #include "worker.h"
 
 #include <fcntl.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -103,10 +100,6 @@ void Workers::stop(std::chrono::milliseconds grace) {
 }
 
 void Workers::loop(int index) {
-  // Linux keeps a nice value per thread; the processes this thread starts inherit it.
-  if (config_.worker_nice > 0 && ::setpriority(PRIO_PROCESS, ::gettid(), config_.worker_nice) != 0)
-    std::fprintf(stderr, "glgrade worker %d: cannot lower its priority: %s\n", index,
-                 std::strerror(errno));
   sandbox::Policy policy;
   policy.slot = config_.slot_base + index * run::RunnerPool::kSlots;
   if (config_.no_sandbox) policy.isolation = sandbox::Isolation::unsafe_none;

@@ -2,12 +2,8 @@
 // student, an instructor and an admin may do and see, and what each is refused.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <regex>
-#include <sstream>
-#include <thread>
 
 #include "auth.h"
 #include "service_fixture.h"
@@ -38,41 +34,6 @@ class ApiTest : public ::testing::TestWithParam<std::string> {
     return json::parse(r->body).value("id", int64_t{0});
   }
 };
-
-// The nice value (field 19 of /proc/.../stat) of every thread of this process.
-std::vector<int> thread_nice_values() {
-  std::vector<int> out;
-  for (const auto& t : std::filesystem::directory_iterator("/proc/self/task")) {
-    std::ifstream in(t.path() / "stat");
-    std::string stat;
-    std::getline(in, stat);
-    std::istringstream rest(stat.substr(stat.rfind(')') + 2));
-    std::string field;
-    for (int i = 3; i < 19 && rest >> field;) ++i;  // fields 3..18
-    int nice = 0;
-    if (rest >> nice) out.push_back(nice);
-  }
-  return out;
-}
-
-TEST_P(ApiTest, GradingRunsAtALowerPriorityThanTheApi) {
-  // 0 first: a helper thread a grade starts (and keeps) inherits the worker's nice value.
-  for (const int nice : {0, 7}) {
-    auto svc = start(2, [&](server::Config& c) { c.worker_nice = nice; });
-    std::vector<int> v = thread_nice_values();
-    // The workers lower themselves as they start: give them the time to.
-    for (int i = 0; i < 100 && nice == 7 && std::count(v.begin(), v.end(), 7) < 2; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      v = thread_nice_values();
-    }
-    const auto lowered = std::count(v.begin(), v.end(), 7);
-    EXPECT_EQ(lowered, nice == 7 ? 2 : 0) << "threads at nice 7 with --worker-nice " << nice;
-    EXPECT_GT(std::count(v.begin(), v.end(), 0), 0) << "the API's threads keep their priority";
-    Http s = svc->user("ana.pop");
-    const int64_t id = submitted(s.submit({{"patrat.c", read_source(kReference)}}));
-    EXPECT_EQ(s.wait_done(id)["status"], "graded") << "a lowered worker still grades";
-  }
-}
 
 TEST_P(ApiTest, AStudentSubmitsAndReadsTheGradeFramesAndFeedback) {
   auto svc = start();
