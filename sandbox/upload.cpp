@@ -250,6 +250,28 @@ std::string extract_archive(std::string_view data, const UploadLimits& limits,
   return check_uploads(*out, limits);
 }
 
+namespace {
+// Writes `data` as `leaf` in `dir` (which it closes): a new regular file, never through a link.
+std::string write_leaf(int dir, const std::string& leaf, const std::string& data,
+                       const std::string& shown_as) {
+  int fd = ::openat(dir, leaf.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  ::close(dir);
+  if (fd < 0) return shown_as + ": " + std::strerror(errno);
+  size_t off = 0;
+  while (off < data.size()) {
+    ssize_t n = ::write(fd, data.data() + off, data.size() - off);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      return shown_as + ": write failed";
+    }
+    off += static_cast<size_t>(n);
+  }
+  ::close(fd);
+  return {};
+}
+}  // namespace
+
 std::string write_uploads(int dirfd, const std::vector<UploadedFile>& files) {
   for (const UploadedFile& f : files) {
     if (std::string err = check_upload_name(f.name); !err.empty()) return err;
@@ -270,22 +292,24 @@ std::string write_uploads(int dirfd, const std::vector<UploadedFile>& files) {
       dir = next;
       start = p + 1;
     }
-    std::string leaf = f.name.substr(start);
-    int fd =
-        ::openat(dir, leaf.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
-    ::close(dir);
-    if (fd < 0) return f.name + ": " + std::strerror(errno);
-    size_t off = 0;
-    while (off < f.data.size()) {
-      ssize_t n = ::write(fd, f.data.data() + off, f.data.size() - off);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        ::close(fd);
-        return f.name + ": write failed";
-      }
-      off += static_cast<size_t>(n);
-    }
-    ::close(fd);
+    if (std::string err = write_leaf(dir, f.name.substr(start), f.data, f.name); !err.empty())
+      return err;
+  }
+  return {};
+}
+
+std::string write_student_files(int dirfd, const std::vector<UploadedFile>& files) {
+  std::set<std::string> names;
+  for (const UploadedFile& f : files) {
+    if (f.name.find('/') != std::string::npos) return shown(f.name) + ": a path, not a file name";
+    if (std::string err = check_student_name(f.name); !err.empty()) return err;
+    if (!names.insert(f.name).second) return "duplicate name: " + shown(f.name);
+  }
+  for (const UploadedFile& f : files) {
+    if (std::string err =
+            write_leaf(::fcntl(dirfd, F_DUPFD_CLOEXEC, 0), f.name, f.data, shown(f.name));
+        !err.empty())
+      return err;
   }
   return {};
 }

@@ -75,4 +75,9 @@ bool looks_like_archive(std::string_view data);
 // O_CREAT|O_EXCL|O_NOFOLLOW (an existing entry, link or not, is an error). Empty on success.
 std::string write_uploads(int dirfd, const std::vector<UploadedFile>& files);
 
+// Writes plain files (no folders) under the names the students gave them (check_student_name),
+// for a program that stages them itself (the grader's runner does, and shows the student their
+// own names): each a new regular file, never through a link. Empty on success.
+std::string write_student_files(int dirfd, const std::vector<UploadedFile>& files);
+
 }  // namespace glgrade::sandbox

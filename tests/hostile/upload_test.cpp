@@ -164,6 +164,25 @@ TEST(Hostile, PlainUploadNamesWithDotDotAreRefused) {
   EXPECT_EQ(d.entries_outside(), 0u);
 }
 
+// The service's worker writes a student's files under their own names (the runner stages them
+// under safe ones): such a name is written, and one that could leave the folder, a name the
+// runner refuses, or a planted link is not followed.
+TEST(Hostile, StudentNamedFilesAreWrittenOnlyInsideAndNeverThroughALink) {
+  Dest d;
+  ASSERT_EQ(sandbox::write_student_files(d.fd(), {{"lab 2 p\xc4\x83trat.c", "x"}, {"-o.h", "y"}}),
+            "");
+  struct stat st;
+  EXPECT_EQ(::fstatat(d.fd(), "lab 2 p\xc4\x83trat.c", &st, AT_SYMLINK_NOFOLLOW), 0);
+  EXPECT_TRUE(S_ISREG(st.st_mode));
+  for (const char* name : {"../escaped.c", "a/b.c", "..", ".hidden.c", "con\nsole.c", "C:\\x.c"})
+    EXPECT_FALSE(sandbox::write_student_files(d.fd(), {{name, "x"}}).empty()) << name;
+  EXPECT_FALSE(sandbox::write_student_files(d.fd(), {{"a.c", "1"}, {"a.c", "2"}}).empty());
+  ASSERT_EQ(::symlinkat("/tmp/glgrade-planted-target", d.fd(), "planted.c"), 0);
+  EXPECT_FALSE(sandbox::write_student_files(d.fd(), {{"planted.c", "x"}}).empty());
+  EXPECT_NE(::access("/tmp/glgrade-planted-target", F_OK), 0) << "written through a link";
+  EXPECT_EQ(d.entries_outside(), 0u);
+}
+
 // The other side: an ordinary submission archive, with a folder, is unpacked.
 TEST(Hostile, OrdinaryArchiveIsUnpacked) {
   for (const char* format : {"zip", "tar"}) {
