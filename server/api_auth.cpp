@@ -4,6 +4,7 @@
 
 #include "api.h"
 #include "auth.h"
+#include "common/file_names.h"
 
 namespace glgrade::server {
 
@@ -61,6 +62,7 @@ void Api::install_auth(httplib::Server& s) {
               {"max_files", config_.uploads.max_files},
               {"max_file_bytes", config_.uploads.max_file_bytes},
               {"max_total_bytes", config_.uploads.max_total_bytes},
+              {"max_name_bytes", kMaxStudentNameBytes},
               {"extensions", {".c", ".cpp", ".h", ".bmp", ".rgb", ".wrl", ".zip", ".tar.gz"}}};
           send_json(res, 200, j);
         }));

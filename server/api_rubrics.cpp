@@ -61,7 +61,8 @@ void Api::install_rubrics(httplib::Server& s) {
            if (id.empty())
              fail(422, "the rubric has no \"id\"", {{"problems", {"\"id\" is missing"}}});
            std::vector<NamedBytes> files;
-           if (req.has_file("files")) files = uploaded_files(req, "files", config_.uploads);
+           if (req.has_file("files"))
+             files = uploaded_files(req, "files", config_.uploads, Names::safe);
            TempDir tmp{catalog_.data_dir() + "/drafts/check-" + auth::new_token().substr(0, 16)};
            RubricPtr r;
            const std::string name = id.substr(id.find('/') + 1);

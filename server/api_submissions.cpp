@@ -31,7 +31,7 @@ int64_t Api::submit(const Caller& c, const httplib::Request& req, json* answer) 
   }
   const Assignment a = require_assignment(c, course, id, false);
   const RubricPtr rubric = catalog_.rubric(a);
-  std::vector<NamedBytes> files = uploaded_files(req, "files", config_.uploads);
+  std::vector<NamedBytes> files = uploaded_files(req, "files", config_.uploads, Names::students);
   std::vector<std::string> names;
   for (const NamedBytes& f : files) names.push_back(f.name);
   try {
@@ -74,6 +74,7 @@ void Api::install_submissions(httplib::Server& s) {
           f.user_id = c.user.id;
           f.course = req.get_param_value("course");
           f.assignment = req.get_param_value("assignment");
+          f.with_files = true;  // the history names the files of each
           json out = json::array();
           for (const Submission& sub : store_.submissions(f))
             out.push_back(submission_json(sub, false));
@@ -166,7 +167,7 @@ void Api::install_submissions(httplib::Server& s) {
           send_json(res, 200, grade::gradescope_results(json::parse(*text), grade::Lang::en));
         }));
 
-  s.Get("/api/v1/submissions/" + kId + R"(/source/([^/]{1,200}))",
+  s.Get("/api/v1/submissions/" + kId + R"(/source/([^/]{1,255}))",
         authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
           const Submission sub = require_submission(c, id_of(req));
           const auto data = store_.submission_file(sub.id, req.matches[2]);

@@ -1,6 +1,7 @@
 #include "store.h"
 
 #include <chrono>
+#include <map>
 
 namespace glgrade::server {
 
@@ -341,18 +342,35 @@ std::optional<Submission> Store::submission(int64_t id) {
 }
 
 std::vector<Submission> Store::submissions(const SubmissionFilter& f) {
-  std::string sql = std::string(kSubmissionColumns) + " WHERE 1 = 1";
+  std::string where = " WHERE 1 = 1";
   Params p;
   auto arg = [&](Param v) {
     p.push_back(std::move(v));
     return "$" + std::to_string(p.size());
   };
-  if (f.user_id) sql += " AND s.user_id = " + arg(*f.user_id);
-  if (!f.course.empty()) sql += " AND s.course = " + arg(f.course);
-  if (!f.assignment.empty()) sql += " AND s.assignment = " + arg(f.assignment);
-  sql += " ORDER BY s.id DESC LIMIT " + arg(static_cast<int64_t>(f.limit));
+  if (f.user_id) where += " AND s.user_id = " + arg(*f.user_id);
+  if (!f.course.empty()) where += " AND s.course = " + arg(f.course);
+  if (!f.assignment.empty()) where += " AND s.assignment = " + arg(f.assignment);
+  where += " ORDER BY s.id DESC LIMIT " + arg(static_cast<int64_t>(f.limit));
   std::vector<Submission> out;
-  for (const Row& r : db_->query(sql, p)) out.push_back(submission_of(r));
+  std::map<int64_t, size_t> at;
+  db_->transact(
+      [&](Tx& tx) {
+        for (const Row& r : tx.exec(std::string(kSubmissionColumns) + where, p)) {
+          out.push_back(submission_of(r));
+          at[out.back().id] = out.size() - 1;
+        }
+        if (!f.with_files || out.empty()) return;
+        // The files of all of them in one query, by the same filter.
+        for (const Row& r :
+             tx.exec("SELECT submission_id, name, length(data) FROM submission_files WHERE "
+                     "submission_id IN (SELECT s.id FROM submissions s" +
+                         where + ") ORDER BY submission_id, name",
+                     p))
+          if (auto it = at.find(r.i64(0)); it != at.end())
+            out[it->second].files.emplace_back(r.str(1), r.i64(2));
+      },
+      Db::Mode::read);
   return out;
 }
 

@@ -66,6 +66,7 @@ struct SubmissionFilter {
   std::optional<int64_t> user_id;
   std::string course, assignment;
   int limit = 1000;
+  bool with_files = false;  // each submission's file names and sizes too
 };
 
 struct Job {

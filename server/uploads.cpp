@@ -19,16 +19,17 @@ bool archive_name(const std::string& n) {
   return false;
 }
 
-std::string printable(const std::string& s) {
+// A name (cut at 80 bytes) or a message (at 400) without its control characters.
+std::string printable(const std::string& s, size_t max = 80) {
   std::string out;
-  for (unsigned char c : s.substr(0, 80))
+  for (unsigned char c : s.substr(0, max))
     out += (c < 0x20 || c == 0x7f) ? '?' : static_cast<char>(c);
   return out;
 }
 }  // namespace
 
 std::vector<NamedBytes> uploaded_files(const httplib::Request& req, const std::string& field,
-                                       const sandbox::UploadLimits& limits) {
+                                       const sandbox::UploadLimits& limits, Names names) {
   std::vector<sandbox::UploadedFile> files;
   uint64_t total = 0;
   auto add = [&](std::string name, std::string data) {
@@ -48,26 +49,44 @@ std::vector<NamedBytes> uploaded_files(const httplib::Request& req, const std::s
     const httplib::MultipartFormData& part = it->second;
     const std::string& name = part.filename;
     if (name.empty()) fail(422, "a file part has no file name");
-    if (name.find('/') != std::string::npos || name.find('\\') != std::string::npos)
-      fail(422, printable(name) + ": a file name has no folder in it (no / or \\)");
-    if (std::string why = sandbox::check_upload_name(name, limits); !why.empty())
-      fail(422, "file name refused: " + printable(why));
+    if (name.find('/') != std::string::npos)
+      fail(422, printable(name) +
+                    ": a file name with '/' in it (a folder separator); rename the file, or send "
+                    "the folder as a zip");
+    const std::string why = names == Names::students ? sandbox::check_student_name(name, limits)
+                                                     : sandbox::check_upload_name(name, limits);
+    if (!why.empty()) fail(422, "file name refused: " + printable(why, 400));
     if (archive_name(name) || sandbox::looks_like_archive(part.content)) {
       if (!archive_name(name)) fail(422, printable(name) + ": an archive under another name");
       std::vector<sandbox::UploadedFile> inside;
       if (std::string why = sandbox::extract_archive(part.content, limits, &inside); !why.empty())
-        fail(422, printable(name) + ": " + printable(why));
+        fail(422, printable(name) + ": " + printable(why, 400));
       for (sandbox::UploadedFile& f : inside) {
-        const size_t slash = f.name.rfind('/');
-        add(slash == std::string::npos ? f.name : f.name.substr(slash + 1), std::move(f.data));
+        // Flattened, by the student's name of the file or the staged one.
+        const std::string& path =
+            names == Names::students && !f.student_name.empty() ? f.student_name : f.name;
+        const size_t slash = path.rfind('/');
+        add(slash == std::string::npos ? path : path.substr(slash + 1), std::move(f.data));
       }
       continue;
     }
     add(name, part.content);
   }
   if (files.empty()) fail(422, "no files: send the program's files as \"" + field + "\" parts");
-  if (std::string why = sandbox::check_uploads(files, limits); !why.empty())
-    fail(422, printable(why));
+  if (names == Names::students) {
+    // Checked as the runner will stage them: under safe names, one for each.
+    std::vector<std::string> student;
+    std::set<std::string> seen;
+    for (const sandbox::UploadedFile& f : files) {
+      if (!seen.insert(f.name).second) fail(422, "duplicate name: " + printable(f.name));
+      student.push_back(f.name);
+    }
+    std::vector<sandbox::StagedName> staged;
+    if (std::string why = sandbox::assign_staged_names(student, limits, &staged); !why.empty())
+      fail(422, printable(why, 400));
+  } else if (std::string why = sandbox::check_uploads(files, limits); !why.empty()) {
+    fail(422, printable(why, 400));
+  }
   std::vector<NamedBytes> out;
   for (sandbox::UploadedFile& f : files) out.push_back({std::move(f.name), std::move(f.data)});
   return out;

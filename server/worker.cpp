@@ -203,6 +203,8 @@ void Workers::grade_job(int index, const Job& job, void* pool_ptr) {
     std::error_code ec;
     fs::remove_all(work, ec);
     fs::create_directories(work + "/files");
+    // Under the student's own names: the runner stages them under safe ones and names them
+    // back to the student in every message.
     std::vector<sandbox::UploadedFile> files;
     std::vector<std::string> paths;
     for (NamedBytes& f : store_.submission_files(job.submission_id)) {
@@ -211,7 +213,7 @@ void Workers::grade_job(int index, const Job& job, void* pool_ptr) {
     }
     const int dfd = ::open((work + "/files").c_str(), O_DIRECTORY | O_RDONLY | O_CLOEXEC);
     const std::string err =
-        dfd < 0 ? "cannot open the work folder" : sandbox::write_uploads(dfd, files);
+        dfd < 0 ? "cannot open the work folder" : sandbox::write_student_files(dfd, files);
     if (dfd >= 0) ::close(dfd);
     if (!err.empty()) throw grade::GraderFault("cannot write the submission's files: " + err);
 

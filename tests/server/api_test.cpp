@@ -125,6 +125,29 @@ TEST_P(ApiTest, ABuggyProgramLosesItsCriteriaWithFeedbackAndCompileErrorsAreGrad
       << "diagnostics name the student's file: " << kg["diagnostics"];
 }
 
+// A student's Windows names go through grading as they wrote them: full marks for the
+// reference under a name with spaces and diacritics, and a compiler's message at their own
+// file (cedilla ţ, upper-case extension), never at the safe name it was staged under.
+TEST_P(ApiTest, WindowsFileNamesAreGradedAndNamedBackAsTheStudentWroteThem) {
+  auto svc = start(2);
+  Http ana = svc->user("ana");
+  const int64_t good = submitted(ana.submit({{"lab 2 p\xc4\x83trat.c", read_source(kReference)}}));
+  const int64_t broken = submitted(ana.submit({{"\xc5\xa3int\xc4\x83 1.C", "int main( {\n"}}));
+  const json s = ana.wait_done(good), k = ana.wait_done(broken);
+  ASSERT_EQ(s["status"], "graded") << s.dump();
+  EXPECT_EQ(s["score"], 10) << s.dump();
+  EXPECT_EQ(s["files"][0]["name"], "lab 2 p\xc4\x83trat.c");
+  const json run = ana.get_json("/api/v1/submissions/" + std::to_string(good) + "/runs/keys");
+  EXPECT_NE(run.dump().find("lab 2 p\xc4\x83trat.c"), std::string::npos)
+      << "the run's record names the student's file";
+  ASSERT_EQ(k["status"], "graded") << k.dump();
+  EXPECT_EQ(k["verdict"], "compile_error");
+  const json kg = ana.get_json("/api/v1/submissions/" + std::to_string(broken) + "/grade");
+  const std::string diag = kg["diagnostics"].get<std::string>();
+  EXPECT_NE(diag.find("\xc5\xa3int\xc4\x83 1.C:1"), std::string::npos) << diag;
+  EXPECT_EQ(diag.find("tinta_1"), std::string::npos) << "the staged name leaked: " << diag;
+}
+
 TEST_P(ApiTest, OthersSubmissionsAreNotFoundAndStaffEndpointsForbidden) {
   auto svc = start(0);  // nothing needs grading here
   Http ana = svc->user("ana"), bob = svc->user("bob");

@@ -90,14 +90,52 @@ TEST_P(BadInputTest, OversizedFilesAndTooManyFilesAreRefused) {
 }
 
 TEST_P(BadInputTest, FileNamesWithPathsNulOrControlCharactersAreRefused) {
+  // What the runner refuses (common/file_names.h), refused in words that say what to rename.
   for (const std::string& name : std::vector<std::string>{
-           "../patrat.c", "a/patrat.c", "..", std::string("pat\0rat.c", 9), "pat\x01rat.c",
-           "pat\nrat.c", ".hidden.c", "-o.c", "C:\\x\\patrat.c"})
-    refused(ana_->submit({{name, "int main(){}"}}), 422);
+           "../patrat.c", "a/patrat.c", "..", ".", std::string("pat\0rat.c", 9), "pat\x01rat.c",
+           "pat\nrat.c", "pat\x7frat.c", ".hidden.c", "C:\\x\\patrat.c", "pat\xffrat.c",
+           std::string(254, 'a') + ".c"})
+    // A NUL or a line break ends the multipart header: that part has no file name at all.
+    refused(ana_->submit({{name, "int main(){}"}}), 422,
+            name.find_first_of(std::string("\n\0", 2)) == std::string::npos ? "rename" : "");
   refused(ana_->submit({{"patrat.exe", "MZ"}}), 422, "compiled");
   refused(ana_->submit({{"scena.wrl", "#VRML V2.0 utf8\n"}}), 422, "VRML");
   refused(ana_->submit({{"patrat.c", "a"}, {"patrat.c", "b"}}), 422, "duplicate");
   refused(ana_->submit({}), 422, "no files");
+}
+
+// Names from Windows lab machines are the student's own: taken as they are and shown back so,
+// markup in them kept as text; only the longest name the runner takes (255 bytes) is just in.
+TEST_P(BadInputTest, WindowsFileNamesAreTakenAsTheStudentWroteThem) {
+  const std::vector<std::string> names = {"lab 2 pătrat.c",
+                                          "PATRAT.H",
+                                          "Tema1 (1).h",
+                                          "-o.h",
+                                          "\xc8\x99i \xc5\x9f \xc8\x9b \xc5\xa3 \xc3\xae\xc3\xa2.h",
+                                          "<script>alert(1)<script>.h",
+                                          std::string(253, 'b') + ".h"};
+  std::vector<std::pair<std::string, std::string>> files;
+  for (const std::string& n : names)
+    files.push_back({n, n == names[0] ? read_source(kReference) : "/* */\n"});
+  auto r = ana_->submit(files);
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 202) << r->body;
+  const std::string at = json::parse(r->body)["location"].get<std::string>();
+  const json s = ana_->get_json(at);
+  std::set<std::string> kept;
+  for (const json& f : s["files"]) kept.insert(f["name"].get<std::string>());
+  EXPECT_EQ(kept, std::set<std::string>(names.begin(), names.end()));
+  // Its file, by its name in the address (percent-encoded, as the pages ask for it).
+  auto src = ana_->get(at + "/source/lab%202%20p%C4%83trat.c");
+  ASSERT_TRUE(src);
+  EXPECT_EQ(src->status, 200);
+  EXPECT_EQ(src->body, read_source(kReference));
+  // In a zip too, its folder flattened.
+  auto z = ana_->submit(
+      {{"lab2.zip", zip_of({{"Laborator 2/P\xc4\x82TRAT.C", read_source(kReference)}})}});
+  ASSERT_EQ(z->status, 202) << z->body;
+  const json zs = ana_->get_json(json::parse(z->body)["location"].get<std::string>());
+  EXPECT_EQ(zs["files"][0]["name"], "P\xc4\x82TRAT.C");
 }
 
 TEST_P(BadInputTest, ArchivesAreUnpackedUnderTheSameRules) {
