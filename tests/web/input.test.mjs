@@ -35,21 +35,30 @@ test('files the server would refuse are refused in the page, before sending', as
     { name: 'patrat.c', mimeType: 'text/plain', buffer: Buffer.alloc(1024 * 1024 + 1, 'a') },
     { name: 'patrat.exe', mimeType: 'application/octet-stream', buffer: Buffer.from('MZ') },
     { name: 'poza.png', mimeType: 'image/png', buffer: Buffer.from('png') },
-    { name: '-x.c', mimeType: 'text/plain', buffer: Buffer.from('int main(){}') },
-    { name: 'patrat (1).c', mimeType: 'text/plain', buffer: Buffer.from('int main(){}') }]);
+    { name: '.ascuns.c', mimeType: 'text/plain', buffer: Buffer.from('int main(){}') },
+    { name: `${'x'.repeat(254)}.c`, mimeType: 'text/plain', buffer: Buffer.from('int main(){}') }]);
   const items = page.locator('.files li');
   await items.nth(4).waitFor();
   assert.match(await items.nth(0).textContent(), /Nu poate fi trimis: are 1 MiB, mai mult decât 1 MiB/);
   assert.match(await items.nth(1).textContent(), /este un fișier compilat/);
   assert.match(await items.nth(2).textContent(), /acest tip de fișier nu este primit/);
-  assert.match(await items.nth(3).textContent(), /numele poate avea doar litere/);
-  assert.match(await items.nth(4).textContent(), /redenumiți fișierul/);
+  assert.match(await items.nth(3).textContent(), /începe cu „.” \(un fișier ascuns\); redenumiți fișierul/);
+  assert.match(await items.nth(4).textContent(), /numele are 256 octeți, mai mult decât 255; redenumiți fișierul/);
   assert.ok(await send.isDisabled(), 'nothing can be sent while a refused file is chosen');
   await page.getByText('5 fișier(e) nu pot fi trimise').waitFor();
   await shot(page, 'input-refused-in-page');
+  for (let i = 4; i >= 0; i--) await items.nth(i).getByRole('button').click();
+
+  // Names from Windows are taken as they are (the runner's rules, issue 11).
+  const windows = ['lab 2 pătrat.c', 'PATRAT.C', 'Tema1.CPP', '-x.h', 'patrat (1).h', 'şţ ș ț î â.h'];
+  await pick.setInputFiles(windows.map((name) => ({ name, mimeType: 'text/plain', buffer: Buffer.from('int x;') })));
+  await items.nth(windows.length - 1).waitFor();
+  assert.deepEqual(await page.locator('.files li .name').allTextContents(), windows);
+  assert.equal(await page.locator('.files li .bad').count(), 0, 'none of them is refused');
+  assert.ok(await send.isEnabled());
 
   // Too many together: 21 small files when 20 are taken.
-  for (let i = 4; i >= 0; i--) await items.nth(i).getByRole('button').click();
+  for (let i = windows.length - 1; i >= 0; i--) await items.nth(i).getByRole('button').click();
   await pick.setInputFiles(Array.from({ length: 21 }, (_, i) => ({ name: `f${i}.h`, mimeType: 'text/plain', buffer: Buffer.from('//') })));
   await page.getByText('Ați ales 21 fișiere; se primesc cel mult 20.').waitFor();
   assert.ok(await send.isDisabled());

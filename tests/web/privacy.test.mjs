@@ -78,19 +78,23 @@ for (const csp of [true, false]) {
     const { page } = await hostilePage(csp ? {} : { bypassCSP: true });
     const printing = reference.replace('#include "glos.h"', '#include "glos.h"\n#include <stdio.h>')
       .replace('void myinit(void)\n{', `void myinit(void)\n{\n    printf("%s\\n", ${JSON.stringify(HOSTILE)});\n    fflush(stdout);`);
-    // A name of markup is shown as text, and refused before sending (the server takes only
-    // letters, digits, '.', '_' and '-').
+    // Names of markup are shown as text: one with '/' in it is refused before sending (it
+    // would be a folder), one without is the student's own name, taken and shown back as text.
     const header = '<img src=x onerror=window.__pwned=3>.h';
+    const scripted = '<script>window.__pwned=4</script>.h';
     await page.goto('/#/a/sgc/lab02/app1');
     const pick = page.getByLabel('Alegeți fișierele');
-    await pick.setInputFiles([{ name: header, mimeType: 'text/plain', buffer: Buffer.from('/* a header */\n') }]);
-    assert.equal(await page.locator('.files li .name').textContent(), header);
-    await page.locator('.files li', { hasText: 'redenumiți fișierul' }).waitFor();
+    await pick.setInputFiles([{ name: scripted, mimeType: 'text/plain', buffer: Buffer.from('/* a header */\n') }]);
+    assert.equal(await page.locator('.files li .name').textContent(), scripted);
+    await page.locator('.files li', { hasText: 'redenumiți fișierul fără „/”' }).waitFor();
     await notRun(page);
     await page.locator('.files li').getByRole('button').click();
-    await pick.setInputFiles([{ name: 'patrat.c', mimeType: 'text/plain', buffer: Buffer.from(printing) }]);
+    await pick.setInputFiles([{ name: 'patrat.c', mimeType: 'text/plain', buffer: Buffer.from(printing) },
+      { name: header, mimeType: 'text/plain', buffer: Buffer.from('/* a header */\n') }]);
+    assert.deepEqual(await page.locator('.files li .name').allTextContents(), ['patrat.c', header]);
     await page.getByRole('button', { name: 'Trimite' }).click();
     await page.locator('.score').waitFor({ timeout: 180000 });
+    assert.ok((await page.locator('main .kv').textContent()).includes(header), 'the file name is shown as text');
     const out = page.locator('pre.out-stdout');
     await out.waitFor({ state: 'attached' });
     assert.ok((await out.textContent()).includes(HOSTILE), 'the output is shown as it was printed');

@@ -3,6 +3,7 @@
 // result; then a buggy program's lost criterion with its difference picture.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import path from 'node:path';
 import * as server from './lib/server.mjs';
 import { Api } from './lib/api.mjs';
@@ -135,4 +136,40 @@ test('a buggy submission shows the criterion it lost and its difference picture'
   await noViolations(phone.page, 'assignments on a phone');
   assert.deepEqual(errors, []);
   assert.deepEqual(phone.errors, []);
+});
+
+test('a student hands in a file named on Windows and reads the result under their own name', async () => {
+  const { page, errors } = await person(chromium.browser, srv.url);
+  await login(page, ana.username, ana.password);
+  await page.goto('/#/a/sgc/lab02/app1');
+  const name = 'lab 2 pătrat.c';
+  const source = fs.readFileSync(lab('app1_patrat.c'));
+  await page.getByLabel('Alegeți fișierele').setInputFiles([{ name, mimeType: 'text/x-c', buffer: source }]);
+  await page.locator('.files li', { hasText: name }).waitFor();
+  assert.equal(await page.locator('.files li .bad').count(), 0, 'the name is taken as it is');
+  await page.getByRole('button', { name: 'Trimite' }).click();
+  await page.locator('.score').waitFor({ timeout: 180000 });
+  assert.equal((await page.locator('.score').textContent()).trim(), '10 / 10');
+  const files = page.getByRole('button', { name: `Descarcă ${name}` });
+  assert.equal((await files.textContent()).trim(), name, 'the result names the file as the student did');
+  const [download] = await Promise.all([page.waitForEvent('download'), files.click()]);
+  assert.equal(download.suggestedFilename(), name);
+  assert.ok(fs.readFileSync(await download.path()).equals(source), 'the file comes back as it was sent');
+  await shot(page, 'student-result-windows-name');
+
+  // A compiler's message at the student's own file:line, the line itself shown on request.
+  const broken = 'Tema 1 ţintă.C';
+  await page.goto('/#/a/sgc/lab02/app1');
+  await page.getByLabel('Alegeți fișierele').setInputFiles([{ name: broken, mimeType: 'text/x-c', buffer: Buffer.from('int main( {\n') }]);
+  await page.getByRole('button', { name: 'Trimite' }).click();
+  const diag = page.locator('.diag li').first();
+  await diag.waitFor({ timeout: 180000 });
+  assert.match(await diag.locator('.where').textContent(), /^Tema 1 ţintă\.C:1/);
+  await diag.getByText('Arată linia').click();
+  await diag.locator('mark').getByText('int main( {').waitFor();
+  const history = page.getByRole('link', { name: 'lab02/app1' });
+  await history.click();
+  await page.locator('table tbody tr', { hasText: broken }).waitFor();
+  await page.locator('table tbody tr', { hasText: name }).waitFor();
+  assert.deepEqual(errors, []);
 });

@@ -11,13 +11,29 @@ function kindOf(name, extensions) {
   return extensions.find((e) => lower.endsWith(e.toLowerCase())) || null;
 }
 
+// Why a name cannot be taken, as the runner and the server decide (common/file_names.h
+// why_not_a_student_name): names from Windows are taken as they are (spaces, ă â î ș ț,
+// PATRAT.C); only what is dangerous is refused, saying what to rename. '' when it can.
+export function nameRefusal(name, maxBytes = 255) {
+  if (!name) return t('up.name_empty');
+  // A lone surrogate is what a name that is not valid UTF-8 becomes in the browser.
+  if (/[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?:[^\uD800-\uDBFF]|^)[\uDC00-\uDFFF]/.test(name)) return t('up.name_utf8');
+  const size = new TextEncoder().encode(name).length;
+  if (size > maxBytes) return t('up.long_name', { n: size, max: maxBytes });
+  if (name === '.' || name === '..') return t('up.name_dots', { name });
+  if (name.startsWith('.')) return t('up.name_hidden');
+  const sep = name.match(/[/\\]/);
+  if (sep) return t('up.name_separator', { c: sep[0] });
+  const control = name.match(/[\u0000-\u001f\u007f-\u009f]/);
+  if (control) return t('up.name_control', { code: control[0].charCodeAt(0) });
+  return '';
+}
+
 // Why a file cannot go (in words), or '' when it can.
 export function refusal(file, limits) {
   const name = file.name;
-  // The server takes names of letters, digits, '.', '_' and '-' only (not starting with '.' or
-  // '-', no '..'); say so before the upload.
-  if (!/^[A-Za-z0-9_][A-Za-z0-9._-]*$/.test(name) || name.includes('..')) return t('up.bad_name');
-  if (new TextEncoder().encode(name).length > 128) return t('up.long_name');
+  const bad = nameRefusal(name, limits.max_name_bytes || 255);
+  if (bad) return bad;
   const lower = name.toLowerCase();
   if (COMPILED.some((e) => lower.endsWith(e))) return t('up.compiled');
   if (limits.extensions && !kindOf(name, limits.extensions))
