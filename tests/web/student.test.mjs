@@ -57,7 +57,7 @@ test('a student submits the reference solution, watches it progress and sees ful
   const stages = new Set();
   const watch = setInterval(async () => {
     try {
-      const now = await page.locator('.steps li.now').first().getAttribute('data-stage', { timeout: 200 });
+      const now = await page.locator('.steps li.now, .steps li.done[data-stage="graded"]').first().getAttribute('data-stage', { timeout: 200 });
       if (now) stages.add(now);
     } catch { /* between two renders */ }
   }, 50);
@@ -69,7 +69,9 @@ test('a student submits the reference solution, watches it progress and sees ful
   await page.locator('.score').waitFor({ timeout: 180000 });
   clearInterval(watch);
   assert.equal(page.url(), url, 'the page was not reloaded');
-  assert.ok(stages.size >= 2, `progress was seen in stages, saw ${[...stages]}`);
+  // A fast grading may go from one stage to graded between two looks: at least one stage
+  // before graded, and graded, on the same page.
+  assert.ok(stages.size >= 2 && stages.has('graded'), `progress was seen in stages, saw ${[...stages]}`);
   assert.equal(await page.locator('.steps li.done').count(), 5, 'all five stages done');
   assert.equal((await page.locator('.score').textContent()).trim(), '10 / 10');
   assert.equal(await page.locator('.criterion.st-passed').count(), 5);

@@ -291,7 +291,8 @@ export async function submissionPage(ctx) {
     polling = true;
     try {
       while (!signal.aborted && !FINAL.has(s.status)) {
-        await sleep(1000, signal);
+        // Often enough to show each stage of a grading that takes a few seconds.
+        await sleep(500, signal);
         if (signal.aborted) return;
         const next = await call(paths.submission(id), { signal });
         const changed = next.stage !== s.stage || next.status !== s.status;
