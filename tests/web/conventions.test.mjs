@@ -131,7 +131,9 @@ async function noRomanian(page, where) {
     for (const e of main.querySelectorAll('[lang=ro]')) e.remove();
     return main.textContent;
   });
-  const found = text.match(/\S*[ăâîșțĂÂÎȘȚ]\S*/g);
+  // A task may quote the Romanian text a program must print ("Aceasta este o sferă"): quoted,
+  // it is the program's text, not the page's.
+  const found = text.replace(/"[^"\n]*"/g, '').match(/\S*[ăâîșțĂÂÎȘȚ]\S*/g);
   assert.equal(found, null, `${where}: Romanian on an English page: ${found && found.slice(0, 5)}`);
 }
 

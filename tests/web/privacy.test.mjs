@@ -94,7 +94,7 @@ for (const csp of [true, false]) {
     assert.deepEqual(await page.locator('.files li .name').allTextContents(), ['patrat.c', header]);
     await page.getByRole('button', { name: 'Trimite' }).click();
     await page.locator('.score').waitFor({ timeout: 180000 });
-    assert.ok((await page.locator('main .kv').textContent()).includes(header), 'the file name is shown as text');
+    assert.equal((await page.getByRole('button', { name: `Descarcă ${header}` }).textContent()).trim(), header, 'the file name is shown as text');
     const out = page.locator('pre.out-stdout');
     await out.waitFor({ state: 'attached' });
     assert.ok((await out.textContent()).includes(HOSTILE), 'the output is shown as it was printed');
