@@ -19,6 +19,14 @@ std::string shared_cache() {
   return dir;
 }
 
+// One assignment of GET /api/v1/assignments, by its id (the list holds every built-in lab).
+json assignment_in(const json& list, const std::string& id) {
+  for (const json& a : list)
+    if (a["id"] == id) return a;
+  ADD_FAILURE() << id << " is not in " << list.dump().substr(0, 300);
+  return json::object();
+}
+
 class ApiTest : public ::testing::TestWithParam<std::string> {
  protected:
   std::unique_ptr<TestService> start(int workers = 1,
@@ -89,9 +97,10 @@ TEST_P(ApiTest, AStudentSubmitsAndReadsTheGradeFramesAndFeedback) {
   ASSERT_EQ(mine.size(), 1u);
   EXPECT_EQ(mine[0]["id"], id);
   const json list = ana.get_json("/api/v1/assignments");
+  const json lab02 = assignment_in(list, "lab02/app1");
   ASSERT_FALSE(list.empty());
-  EXPECT_EQ(list[0]["mine"]["best"]["score"], 10);
-  EXPECT_EQ(list[0]["mine"]["submissions"], 1);
+  EXPECT_EQ(lab02["mine"]["best"]["score"], 10);
+  EXPECT_EQ(lab02["mine"]["submissions"], 1);
   const json one = ana.get_json("/api/v1/courses/sgc/assignments/lab02/app1");
   EXPECT_FALSE(one["statement"]["ro"].get<std::string>().empty());
   EXPECT_EQ(one["criteria"].size(), 5u);
@@ -363,7 +372,8 @@ TEST_P(ApiTest, ADeadlineMarksLateSubmissionsWithoutRefusingThem) {
       200);
   auto t = ana.submit({{"patrat.c", read_source(kReference) + "\n"}});
   EXPECT_EQ(json::parse(t->body)["late"], false);
-  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["deadline_at"], "2998-12-31T22:00:00Z");
+  EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["deadline_at"],
+            "2998-12-31T22:00:00Z");
 }
 
 TEST_P(ApiTest, AnIdenticalResubmissionReusesTheGrade) {
@@ -481,11 +491,12 @@ TEST_P(ApiTest, ARubricChangeIsCheckedPublishedAndRegradesWithTheNewVersion) {
   ASSERT_EQ(draft["frames"].size(), 4u);
   EXPECT_EQ(teacher.get(draft["frames"][0]["url"].get<std::string>())->status, 200);
   EXPECT_EQ(ana.get(draft["frames"][0]["url"].get<std::string>())->status, 403);
-  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["points"], 10) << "not live before publishing";
+  EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 10)
+      << "not live before publishing";
   r = teacher.post_json(draft["publish"].get<std::string>(), json::object());
   ASSERT_EQ(r->status, 200) << r->body;
   EXPECT_EQ(json::parse(r->body)["rubric_version"], draft["draft"]);
-  EXPECT_EQ(ana.get_json("/api/v1/assignments")[0]["points"], 12);
+  EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 12);
   EXPECT_EQ(ana.get_json("/api/v1/submissions/" + std::to_string(id))["max_score"], 10)
       << "a grade stays as it was until re-graded";
   ASSERT_EQ(teacher.post_json("/api/v1/courses/sgc/assignments/lab02/app1/regrade", json::object())
