@@ -14,17 +14,17 @@ namespace {
 const std::string kReference = "reference_labs/lab02/app1_patrat.c";
 const std::string kSwapped = "reference_labs/lab02/variants/app1/bug_up_down_swapped.c";
 
-// The course's list holds every rubric of rubrics/: find one by its id, not by its place.
-json listed(const json& list, const std::string& id) {
-  for (const json& a : list)
-    if (a.value("id", "") == id) return a;
-  ADD_FAILURE() << id << " is not in the list of assignments";
-  return json::object();
-}
-
 std::string shared_cache() {
   static const std::string dir = temp_dir("refcache");
   return dir;
+}
+
+// One assignment of GET /api/v1/assignments, by its id (the list holds every built-in lab).
+json assignment_in(const json& list, const std::string& id) {
+  for (const json& a : list)
+    if (a["id"] == id) return a;
+  ADD_FAILURE() << id << " is not in " << list.dump().substr(0, 300);
+  return json::object();
 }
 
 class ApiTest : public ::testing::TestWithParam<std::string> {
@@ -97,9 +97,10 @@ TEST_P(ApiTest, AStudentSubmitsAndReadsTheGradeFramesAndFeedback) {
   ASSERT_EQ(mine.size(), 1u);
   EXPECT_EQ(mine[0]["id"], id);
   const json list = ana.get_json("/api/v1/assignments");
+  const json lab02 = assignment_in(list, "lab02/app1");
   ASSERT_FALSE(list.empty());
-  EXPECT_EQ(listed(list, "lab02/app1")["mine"]["best"]["score"], 10);
-  EXPECT_EQ(listed(list, "lab02/app1")["mine"]["submissions"], 1);
+  EXPECT_EQ(lab02["mine"]["best"]["score"], 10);
+  EXPECT_EQ(lab02["mine"]["submissions"], 1);
   const json one = ana.get_json("/api/v1/courses/sgc/assignments/lab02/app1");
   EXPECT_FALSE(one["statement"]["ro"].get<std::string>().empty());
   EXPECT_EQ(one["criteria"].size(), 5u);
@@ -131,6 +132,29 @@ TEST_P(ApiTest, ABuggyProgramLosesItsCriteriaWithFeedbackAndCompileErrorsAreGrad
   const json kg = ana.get_json("/api/v1/submissions/" + std::to_string(broken) + "/grade");
   EXPECT_NE(kg["diagnostics"].get<std::string>().find("patrat.c"), std::string::npos)
       << "diagnostics name the student's file: " << kg["diagnostics"];
+}
+
+// A student's Windows names go through grading as they wrote them: full marks for the
+// reference under a name with spaces and diacritics, and a compiler's message at their own
+// file (cedilla ţ, upper-case extension), never at the safe name it was staged under.
+TEST_P(ApiTest, WindowsFileNamesAreGradedAndNamedBackAsTheStudentWroteThem) {
+  auto svc = start(2);
+  Http ana = svc->user("ana");
+  const int64_t good = submitted(ana.submit({{"lab 2 p\xc4\x83trat.c", read_source(kReference)}}));
+  const int64_t broken = submitted(ana.submit({{"\xc5\xa3int\xc4\x83 1.C", "int main( {\n"}}));
+  const json s = ana.wait_done(good), k = ana.wait_done(broken);
+  ASSERT_EQ(s["status"], "graded") << s.dump();
+  EXPECT_EQ(s["score"], 10) << s.dump();
+  EXPECT_EQ(s["files"][0]["name"], "lab 2 p\xc4\x83trat.c");
+  const json run = ana.get_json("/api/v1/submissions/" + std::to_string(good) + "/runs/keys");
+  EXPECT_NE(run.dump().find("lab 2 p\xc4\x83trat.c"), std::string::npos)
+      << "the run's record names the student's file";
+  ASSERT_EQ(k["status"], "graded") << k.dump();
+  EXPECT_EQ(k["verdict"], "compile_error");
+  const json kg = ana.get_json("/api/v1/submissions/" + std::to_string(broken) + "/grade");
+  const std::string diag = kg["diagnostics"].get<std::string>();
+  EXPECT_NE(diag.find("\xc5\xa3int\xc4\x83 1.C:1"), std::string::npos) << diag;
+  EXPECT_EQ(diag.find("tinta_1"), std::string::npos) << "the staged name leaked: " << diag;
 }
 
 TEST_P(ApiTest, OthersSubmissionsAreNotFoundAndStaffEndpointsForbidden) {
@@ -348,7 +372,8 @@ TEST_P(ApiTest, ADeadlineMarksLateSubmissionsWithoutRefusingThem) {
       200);
   auto t = ana.submit({{"patrat.c", read_source(kReference) + "\n"}});
   EXPECT_EQ(json::parse(t->body)["late"], false);
-  EXPECT_EQ(listed(ana.get_json("/api/v1/assignments"), "lab02/app1")["deadline_at"], "2998-12-31T22:00:00Z");
+  EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["deadline_at"],
+            "2998-12-31T22:00:00Z");
 }
 
 TEST_P(ApiTest, AnIdenticalResubmissionReusesTheGrade) {
@@ -466,11 +491,12 @@ TEST_P(ApiTest, ARubricChangeIsCheckedPublishedAndRegradesWithTheNewVersion) {
   ASSERT_EQ(draft["frames"].size(), 4u);
   EXPECT_EQ(teacher.get(draft["frames"][0]["url"].get<std::string>())->status, 200);
   EXPECT_EQ(ana.get(draft["frames"][0]["url"].get<std::string>())->status, 403);
-  EXPECT_EQ(listed(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 10) << "not live before publishing";
+  EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 10)
+      << "not live before publishing";
   r = teacher.post_json(draft["publish"].get<std::string>(), json::object());
   ASSERT_EQ(r->status, 200) << r->body;
   EXPECT_EQ(json::parse(r->body)["rubric_version"], draft["draft"]);
-  EXPECT_EQ(listed(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 12);
+  EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["points"], 12);
   EXPECT_EQ(ana.get_json("/api/v1/submissions/" + std::to_string(id))["max_score"], 10)
       << "a grade stays as it was until re-graded";
   ASSERT_EQ(teacher.post_json("/api/v1/courses/sgc/assignments/lab02/app1/regrade", json::object())
