@@ -36,6 +36,15 @@ std::map<int64_t, Counted> count_by_student(const std::vector<Submission>& subs)
   return out;
 }
 
+// Every submission of one assignment, newest first: what its instructors' views all start from.
+std::vector<Submission> all_of(Store& store, const Assignment& a) {
+  SubmissionFilter f;
+  f.course = a.course;
+  f.assignment = a.id;
+  f.limit = 1000000;
+  return store.submissions(f);
+}
+
 json brief(const Submission* s) {
   if (!s) return nullptr;
   return {{"id", s->id},
@@ -111,12 +120,8 @@ void Api::install_instructor(httplib::Server& s) {
   s.Get(A + "/submissions",
         authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
           const Assignment a = require_assignment(c, req.matches[1], req.matches[2], true);
-          SubmissionFilter f;
-          f.course = a.course;
-          f.assignment = a.id;
-          f.limit = 100000;
           json out = json::array();
-          for (const Submission& sub : store_.submissions(f))
+          for (const Submission& sub : all_of(store_, a))
             out.push_back(submission_json(sub, false));
           send_json(res, 200, out);
         }));
@@ -140,11 +145,7 @@ void Api::install_instructor(httplib::Server& s) {
         authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
           const Assignment a = require_assignment(c, req.matches[1], req.matches[2], true);
           const RubricPtr r = catalog_.rubric(a);
-          SubmissionFilter f;
-          f.course = a.course;
-          f.assignment = a.id;
-          f.limit = 100000;
-          const std::vector<Submission> subs = store_.submissions(f);
+          const std::vector<Submission> subs = all_of(store_, a);
           const auto counted = count_by_student(subs);
           json rows = json::array(), scores = json::array();
           std::map<std::string, int> lost, pitfalls;
@@ -219,12 +220,8 @@ void Api::install_instructor(httplib::Server& s) {
   s.Post(A + "/regrade",
          authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
            const Assignment a = require_assignment(c, req.matches[1], req.matches[2], true);
-           SubmissionFilter f;
-           f.course = a.course;
-           f.assignment = a.id;
-           f.limit = 1000000;
            int n = 0;
-           for (const Submission& sub : store_.submissions(f)) n += store_.enqueue(sub.id) ? 1 : 0;
+           for (const Submission& sub : all_of(store_, a)) n += store_.enqueue(sub.id) ? 1 : 0;
            if (n && on_enqueue_) on_enqueue_();
            send_json(res, 202, {{"jobs", n}});
          }));
@@ -251,11 +248,7 @@ void Api::install_instructor(httplib::Server& s) {
       authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
         const Assignment a = require_assignment(c, req.matches[1], req.matches[2], true);
         const RubricPtr r = catalog_.rubric(a);
-        SubmissionFilter f;
-        f.course = a.course;
-        f.assignment = a.id;
-        f.limit = 1000000;
-        const std::vector<Submission> subs = store_.submissions(f);
+        const std::vector<Submission> subs = all_of(store_, a);
         const auto counted = count_by_student(subs);
         std::string out =
             "username,display_name,assignment,score,max_score,submission,submitted_at,late,"
@@ -282,11 +275,7 @@ void Api::install_instructor(httplib::Server& s) {
         authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
           const Assignment a = require_assignment(c, req.matches[1], req.matches[2], true);
           const RubricPtr r = catalog_.rubric(a);
-          SubmissionFilter f;
-          f.course = a.course;
-          f.assignment = a.id;
-          f.limit = 1000000;
-          const std::vector<Submission> subs = store_.submissions(f);
+          const std::vector<Submission> subs = all_of(store_, a);
           const auto counted = count_by_student(subs);
           json students = json::array();
           for (const User& u : store_.members(a.course, "student")) {
