@@ -32,10 +32,22 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// One folder per test process: ctest -j runs this file's tests side by side, and a shared
+// folder would be removed under a neighbour's feet. Removed when the process's tests end.
+const fs::path& process_folder() {
+  static const fs::path d =
+      fs::path(::testing::TempDir()) / ("glgrade_cli." + std::to_string(getpid()));
+  return d;
+}
+
+struct RemoveProcessFolder : ::testing::Environment {
+  void TearDown() override { fs::remove_all(process_folder()); }
+};
+const auto* const kRemoveProcessFolder =
+    ::testing::AddGlobalTestEnvironment(new RemoveProcessFolder);
+
 fs::path scratch(const std::string& name) {
-  // One folder per test process: ctest -j runs this file's tests side by side, and a shared
-  // folder would be removed under a neighbour's feet.
-  fs::path d = fs::path(::testing::TempDir()) / ("glgrade_cli." + std::to_string(getpid())) / name;
+  fs::path d = process_folder() / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
