@@ -7,6 +7,24 @@
 namespace glgrade::grade {
 using nlohmann::json;
 
+namespace {
+
+// Appends the "; "-separated parts of `what` that `to` does not hold yet. Conditions about one
+// call each say what the program drew ("the program draws gluCylinder(...), ..."): said once,
+// not once per condition.
+void append_once(std::string& to, const std::string& what) {
+  std::size_t start = 0;
+  while (start <= what.size()) {
+    const std::size_t end = std::min(what.find("; ", start), what.size());
+    const std::string part = what.substr(start, end - start);
+    if (!part.empty() && ("; " + to + "; ").find("; " + part + "; ") == std::string::npos)
+      to += (to.empty() ? "" : "; ") + part;
+    start = end + 2;
+  }
+}
+
+}  // namespace
+
 void grade_trace(const TraceSpec& spec, const TraceView& view, CriterionResult& out) {
   int held = 0, total = 0;
   Text wrong, right;
@@ -21,20 +39,8 @@ void grade_trace(const TraceSpec& spec, const TraceView& view, CriterionResult& 
     if (forbidden && !ok) said = {"nepermis aici: " + r.observed.ro, "not allowed here: " + r.observed.en};
     if (forbidden && ok && !r.forbidden_ok.empty()) said = r.forbidden_ok;
     Text& into = ok ? right : wrong;
-    // Conditions about one call each say what the program drew ("the program draws
-    // gluCylinder(...), ..."): said once, not once per condition.
-    auto add = [](std::string& to, const std::string& what) {
-      std::size_t start = 0;
-      while (start <= what.size()) {
-        const std::size_t end = std::min(what.find("; ", start), what.size());
-        const std::string part = what.substr(start, end - start);
-        if (!part.empty() && ("; " + to + "; ").find("; " + part + "; ") == std::string::npos)
-          to += (to.empty() ? "" : "; ") + part;
-        start = end + 2;
-      }
-    };
-    add(into.ro, said.ro);
-    add(into.en, said.en);
+    append_once(into.ro, said.ro);
+    append_once(into.en, said.en);
   };
   for (const Condition& c : spec.require) note(c, false);
   for (const Condition& c : spec.forbid) note(c, true);
