@@ -1,10 +1,15 @@
 // SQLite back end: one database file in WAL mode (readers never wait for the writer), a few
 // connections, writes serialised by SQLite itself (BEGIN IMMEDIATE takes the write lock at once,
 // so two transactions never deadlock upgrading a read lock; busy_timeout waits for it).
+// Writers of this process also queue on a mutex before they take a connection: SQLite's busy
+// handler sleeps and polls (1, 2, 5 ... 100 ms), so under a burst of submissions a waiting
+// writer overslept the lock by tens of ms (POST p99 650 ms) and held a connection the status
+// polls needed meanwhile. busy_timeout remains for writers in other processes.
 #include <sqlite3.h>
 
 #include <cctype>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "db.h"
@@ -124,6 +129,8 @@ class SqliteDb : public Db {
   const char* name() const override { return "sqlite"; }
 
   void transact(const std::function<void(Tx&)>& fn, Mode mode) override {
+    std::unique_lock<std::mutex> writing(writer_, std::defer_lock);
+    if (mode == Mode::write) writing.lock();
     for (int attempt = 0;; ++attempt) {
       try {
         pool_.with([&](Conn& c) {
@@ -146,6 +153,7 @@ class SqliteDb : public Db {
   }
 
  private:
+  std::mutex writer_;  // before pool_: a writer waiting for its turn holds no connection
   ConnectionPool<Conn> pool_;
 };
 

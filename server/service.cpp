@@ -118,7 +118,7 @@ void Service::install_routes() {
 void Service::start() {
   auth::init();
   fs::create_directories(config_.data_dir);
-  store_ = open_store(config_.db, config_.data_dir, config_.serve_api ? 6 : 2);
+  store_ = open_store(config_.db, config_.data_dir, config_.serve_api ? 12 : 2);
   catalog_ = std::make_unique<Catalog>(
       *store_, config_.rubrics_dir.empty() ? grade::default_rubrics_dir() : config_.rubrics_dir,
       config_.data_dir);

@@ -20,3 +20,9 @@ foreach(t queue api bad_input fault)
     endforeach()
   endif()
 endforeach()
+
+# The SQLite back end's own behaviour (no HTTP, no PostgreSQL).
+add_executable(server_sqlite_test sqlite_test.cpp)
+target_link_libraries(server_sqlite_test PRIVATE glgrade_server_testing GTest::gtest_main)
+add_test(NAME server_sqlite COMMAND server_sqlite_test)
+set_tests_properties(server_sqlite PROPERTIES LABELS server TIMEOUT 300)

@@ -1,0 +1,91 @@
+// The SQLite back end's writers: they queue in the process instead of in SQLite's sleeping
+// busy handler, so a writer waiting for its turn holds no connection a reader needs, and a burst
+// of writers on few connections all commit.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <future>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "db.h"
+#include "service_fixture.h"
+
+namespace glgrade::test {
+namespace {
+
+using server::Db;
+using server::Tx;
+
+class SqliteWriters : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temp_dir("sqlite");
+    db_ = server::open_sqlite(dir_ + "/t.db", 2);
+    db_->exec("CREATE TABLE t (n INTEGER)");
+  }
+  void TearDown() override {
+    db_.reset();
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  std::string dir_;
+  std::unique_ptr<Db> db_;
+};
+
+TEST_F(SqliteWriters, AWriterWaitingForItsTurnLeavesTheOtherConnectionToReaders) {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool holding = false, release = false;
+  std::thread first([&] {
+    db_->transact([&](Tx& tx) {
+      tx.exec("INSERT INTO t (n) VALUES (1)");
+      std::unique_lock<std::mutex> lock(mu);
+      holding = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return release; });
+    });
+  });
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait(lock, [&] { return holding; });
+  }
+  // The second writer must wait for the first; before the writers queued in the process, it
+  // waited holding the pool's second (and last) connection.
+  std::thread second([&] { db_->exec("INSERT INTO t (n) VALUES (2)"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // let it reach its wait
+  auto read = std::async(std::launch::async,
+                         [&] { return db_->query("SELECT COUNT(*) FROM t").at(0).i64(0); });
+  // Before, the read waited for the second writer's busy timeout (5 s) to give the connection up.
+  const bool answered = read.wait_for(std::chrono::seconds(3)) == std::future_status::ready;
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    release = true;
+    cv.notify_all();
+  }
+  first.join();
+  second.join();
+  ASSERT_TRUE(answered) << "a read waited for the writers to finish";
+  EXPECT_EQ(read.get(), 0) << "the read saw an uncommitted row";
+  EXPECT_EQ(db_->query("SELECT COUNT(*) FROM t").at(0).i64(0), 2);
+}
+
+TEST_F(SqliteWriters, ABurstOfWritersOnTwoConnectionsAllCommit) {
+  constexpr int kThreads = 16, kEach = 25;
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i)
+    threads.emplace_back([&, i] {
+      for (int k = 0; k < kEach; ++k)
+        db_->transact([&](Tx& tx) {
+          tx.exec("INSERT INTO t (n) VALUES ($1)", {static_cast<int64_t>(i * kEach + k)});
+        });
+    });
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(db_->query("SELECT COUNT(DISTINCT n) FROM t").at(0).i64(0), kThreads * kEach);
+}
+
+}  // namespace
+}  // namespace glgrade::test
