@@ -207,8 +207,12 @@ StepLimits::StepLimits() {
   compile.wall_seconds = 30;
   compile.memory_bytes = 1024ull << 20;
   compile.processes = 32;
-  run.cpu_seconds = 10;
-  run.wall_seconds = 20;
+  // The slowest reference run takes 0.6 s of CPU (lab07/app3-sleep's runner, start-up
+  // included): 5 s leaves a student's slower program 8 times that, and a program that loops
+  // holds a worker (and a core) for 5 s instead of 10 — at a deadline, 20 loopers in 1000
+  // hand-ins took 200 of the 2-core machine's seconds.
+  run.cpu_seconds = 5;
+  run.wall_seconds = 10;
   run.memory_bytes = 512ull << 20;
   run.processes = 32;
 }
