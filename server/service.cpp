@@ -1,7 +1,10 @@
 #include "service.h"
 
 #include <signal.h>
+#include <sys/socket.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "auth.h"
@@ -11,6 +14,9 @@
 
 namespace glgrade::server {
 namespace fs = std::filesystem;
+
+// Connections waiting for the accepting thread (the kernel caps it at net.core.somaxconn).
+constexpr int kListenQueue = 1024;
 
 Service::Service(Config config) : config_(std::move(config)) {}
 
@@ -142,6 +148,15 @@ void Service::start() {
     return;
   }
   install_routes();
+  // cpp-httplib (Debian builds it as a library) listens with a queue of 5 connections: in a
+  // deadline burst, while the cores graded, the kernel dropped connection attempts and each such
+  // client waited a second for its SYN to be sent again. listen() again on the same socket
+  // lengthens the queue (Linux keeps the socket listening and takes the new length).
+  int listening = -1;
+  http_->set_socket_options([&listening](socket_t sock) {
+    httplib::default_socket_options(sock);
+    listening = sock;
+  });
   if (config_.port == 0) {
     port_ = http_->bind_to_any_port(config_.host.c_str());
   } else {
@@ -150,6 +165,9 @@ void Service::start() {
   if (port_ <= 0)
     throw std::runtime_error("cannot listen on " + config_.host + ":" +
                              std::to_string(config_.port));
+  if (listening >= 0 && ::listen(listening, kListenQueue) != 0)
+    throw std::runtime_error(std::string("cannot lengthen the listen queue: ") +
+                             std::strerror(errno));
   guard_ = std::make_unique<SlowClientGuard>(port_, config_.header_timeout_seconds, 60);
   api_->set_guard(guard_.get());
   listener_ = std::thread([this] { http_->listen_after_bind(); });

@@ -5,7 +5,10 @@
 #include <archive_entry.h>
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <dirent.h>
+#include <cstdlib>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -232,6 +235,34 @@ TEST_P(BadInputTest, SlowClientsDoNotStopTheServerServingOthers) {
     ::close(fd);
   }
   EXPECT_GT(closed, 0) << "slow clients are dropped";
+}
+
+// A deadline's burst of connections waits in the kernel's listen queue for the accepting thread.
+// cpp-httplib's default queue of 5 overflowed while the cores graded: the kernel dropped the
+// connection attempts (TcpExtListenOverflows) and each client waited a second for its SYN to be
+// sent again (POST and poll maxima of ~1.03 s in bench_server).
+TEST_P(BadInputTest, ABurstOfConnectionsFindsRoomInTheListenQueue) {
+  int listening = -1;
+  DIR* d = ::opendir("/proc/self/fd");
+  ASSERT_NE(d, nullptr);
+  while (dirent* e = ::readdir(d)) {
+    const int fd = std::atoi(e->d_name);
+    int accepting = 0;
+    socklen_t n = sizeof accepting;
+    sockaddr_in a{};
+    socklen_t an = sizeof a;
+    if (fd > 2 && ::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &accepting, &n) == 0 && accepting &&
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &an) == 0 && a.sin_family == AF_INET &&
+        ntohs(a.sin_port) == svc_->port())
+      listening = fd;
+  }
+  ::closedir(d);
+  ASSERT_GE(listening, 0) << "no listening socket on port " << svc_->port();
+  tcp_info info{};
+  socklen_t n = sizeof info;
+  ASSERT_EQ(::getsockopt(listening, IPPROTO_TCP, TCP_INFO, &info, &n), 0);
+  // For a listening socket the kernel reports its queue's capacity in tcpi_sacked.
+  EXPECT_GE(info.tcpi_sacked, 512u);
 }
 
 TEST_P(BadInputTest, AFloodFromOneTokenIs429AndOthersAreServed) {
