@@ -1,15 +1,16 @@
 // SQLite back end: one database file in WAL mode (readers never wait for the writer), a few
 // connections, writes serialised by SQLite itself (BEGIN IMMEDIATE takes the write lock at once,
 // so two transactions never deadlock upgrading a read lock; busy_timeout waits for it).
-// Writers of this process also queue on a mutex before they take a connection: SQLite's busy
-// handler sleeps and polls (1, 2, 5 ... 100 ms), so under a burst of submissions a waiting
-// writer overslept the lock by tens of ms (POST p99 650 ms) and held a connection the status
-// polls needed meanwhile. busy_timeout remains for writers in other processes.
+// Writers of this process queue before they take a connection and are committed in groups
+// (SqliteDb::write); busy_timeout remains for writers in other processes.
 #include <sqlite3.h>
 
 #include <cctype>
 #include <chrono>
+#include <condition_variable>
+#include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "db.h"
@@ -122,19 +123,72 @@ void plain(sqlite3* db, const char* sql) {
   }
 }
 
+// Checkpoints (copying the WAL back into the database file, and its fsync) run on a thread of
+// their own: SQLite's automatic checkpoint runs inside the COMMIT that crossed the WAL's 1000
+// pages, so one submission in a few waited for the evidence PNGs of many grades to be copied,
+// holding the writers' turn meanwhile. The pool's connections only count the WAL's pages.
+class Checkpointer {
+ public:
+  explicit Checkpointer(std::unique_ptr<Conn> own) : own_(std::move(own)) {
+    thread_ = std::thread([this] { loop(); });
+  }
+  ~Checkpointer() {
+    {
+      std::lock_guard<std::mutex> l(mu_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+    sqlite3_wal_checkpoint_v2(own_->db, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
+  }
+  void watch(sqlite3* db) {
+    sqlite3_wal_autocheckpoint(db, 0);
+    sqlite3_wal_hook(
+        db,
+        [](void* self, sqlite3*, const char*, int pages) {
+          if (pages >= kPages) static_cast<Checkpointer*>(self)->cv_.notify_one();
+          return SQLITE_OK;
+        },
+        this);
+  }
+
+ private:
+  static constexpr int kPages = 1000;  // SQLite's own automatic threshold
+  void loop() {
+    std::unique_lock<std::mutex> l(mu_);
+    while (!stop_) {
+      // Woken by a commit past the threshold, or once a second for whatever the last left.
+      cv_.wait_for(l, std::chrono::seconds(1));
+      if (stop_) break;
+      l.unlock();
+      // PASSIVE: never waits for readers or writers; what it cannot copy now it copies later.
+      sqlite3_wal_checkpoint_v2(own_->db, nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+      l.lock();
+    }
+  }
+  std::unique_ptr<Conn> own_;
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool stop_ = false;
+  std::thread thread_;
+};
+
 class SqliteDb : public Db {
  public:
-  SqliteDb(std::vector<std::unique_ptr<Conn>> conns) : pool_(std::move(conns)) {}
+  SqliteDb(std::vector<std::unique_ptr<Conn>> conns, std::unique_ptr<Conn> checkpoints)
+      : checkpointer_(std::move(checkpoints)) {
+    for (auto& c : conns) checkpointer_.watch(c->db);
+    pool_.emplace(std::move(conns));
+  }
   Dialect dialect() const override { return Dialect::sqlite; }
   const char* name() const override { return "sqlite"; }
 
   void transact(const std::function<void(Tx&)>& fn, Mode mode) override {
-    std::unique_lock<std::mutex> writing(writer_, std::defer_lock);
-    if (mode == Mode::write) writing.lock();
+    if (mode == Mode::write) return write(fn);
     for (int attempt = 0;; ++attempt) {
       try {
-        pool_.with([&](Conn& c) {
-          plain(c.db, mode == Mode::write ? "BEGIN IMMEDIATE" : "BEGIN");
+        pool_->with([&](Conn& c) {
+          plain(c.db, "BEGIN");
           try {
             SqliteTx tx(c.db);
             fn(tx);
@@ -153,15 +207,100 @@ class SqliteDb : public Db {
   }
 
  private:
-  std::mutex writer_;  // before pool_: a writer waiting for its turn holds no connection
-  ConnectionPool<Conn> pool_;
+  // Group commit. Writers queue in the process (SQLite's own busy handler sleeps and polls: a
+  // waiting writer overslept the lock by tens of ms and held a connection the status polls
+  // needed). The first in line leads: it runs every queued writer's transaction inside one
+  // SQLite transaction, each in a savepoint of its own (one that throws is rolled back alone
+  // and its caller gets the exception), and commits them with one fsync. Each caller returns
+  // once its work is committed, as before; a burst of submissions shares the fsyncs instead of
+  // queueing for one each (POST p50 29 ms with synchronous=FULL vs 6 ms without the fsync).
+  struct Pending {
+    const std::function<void(Tx&)>* fn;
+    std::exception_ptr error;
+    bool done = false;
+  };
+
+  void write(const std::function<void(Tx&)>& fn) {
+    Pending me{&fn, nullptr, false};
+    std::unique_lock<std::mutex> l(queue_mu_);
+    queue_.push_back(&me);
+    while (!me.done) {
+      if (leading_) {
+        queue_cv_.wait(l);
+        continue;
+      }
+      leading_ = true;
+      std::vector<Pending*> batch;
+      batch.swap(queue_);
+      l.unlock();
+      commit_together(batch);
+      l.lock();
+      leading_ = false;
+      queue_cv_.notify_all();
+    }
+    if (me.error) std::rethrow_exception(me.error);
+  }
+
+  void commit_together(const std::vector<Pending*>& batch) {
+    for (int attempt = 0;; ++attempt) {
+      for (Pending* p : batch) p->error = nullptr;
+      try {
+        pool_->with([&](Conn& c) {
+          plain(c.db, "BEGIN IMMEDIATE");  // Busy: another process writes; all again
+          try {
+            for (Pending* p : batch) {
+              plain(c.db, "SAVEPOINT one");
+              try {
+                SqliteTx tx(c.db);
+                (*p->fn)(tx);
+                plain(c.db, "RELEASE one");
+              } catch (const Busy&) {
+                throw;
+              } catch (...) {
+                p->error = std::current_exception();
+                sqlite3_exec(c.db, "ROLLBACK TO one; RELEASE one", nullptr, nullptr, nullptr);
+                // An I/O error or a full disk ends the whole transaction in SQLite: what
+                // follows would be committed one statement at a time. The batch fails whole.
+                if (sqlite3_get_autocommit(c.db))
+                  throw DbError(std::string("the transaction was rolled back: ") +
+                                sqlite3_errmsg(c.db));
+              }
+            }
+            plain(c.db, "COMMIT");
+          } catch (...) {
+            sqlite3_exec(c.db, "ROLLBACK", nullptr, nullptr, nullptr);
+            throw;
+          }
+        });
+        break;
+      } catch (const Busy&) {
+        if (attempt < 50) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(5 + attempt * 2));
+          continue;
+        }
+        const auto e = std::make_exception_ptr(DbError("the database stayed locked"));
+        for (Pending* p : batch) p->error = e;
+        break;
+      } catch (...) {  // the commit itself failed: nothing of the batch was written
+        for (Pending* p : batch) p->error = std::current_exception();
+        break;
+      }
+    }
+    for (Pending* p : batch) p->done = true;
+  }
+
+  Checkpointer checkpointer_;  // first made, last gone: it outlives the pool's connections
+  std::mutex queue_mu_;
+  std::condition_variable queue_cv_;
+  std::vector<Pending*> queue_;  // writers waiting; they hold no connection meanwhile
+  bool leading_ = false;         // a writer is committing a batch
+  std::optional<ConnectionPool<Conn>> pool_;
 };
 
 }  // namespace
 
 std::unique_ptr<Db> open_sqlite(const std::string& path, int connections) {
-  std::vector<std::unique_ptr<Conn>> conns;
-  for (int i = 0; i < std::max(1, connections); ++i) {
+  auto open = [&path] {
     auto c = std::make_unique<Conn>();
     const int rc =
         sqlite3_open_v2(path.c_str(), &c->db,
@@ -173,9 +312,11 @@ std::unique_ptr<Db> open_sqlite(const std::string& path, int connections) {
     plain(c->db, "PRAGMA journal_mode=WAL");
     plain(c->db, "PRAGMA synchronous=FULL");  // a 202 means committed, even across a power cut
     plain(c->db, "PRAGMA foreign_keys=ON");
-    conns.push_back(std::move(c));
-  }
-  return std::make_unique<SqliteDb>(std::move(conns));
+    return c;
+  };
+  std::vector<std::unique_ptr<Conn>> conns;
+  for (int i = 0; i < std::max(1, connections); ++i) conns.push_back(open());
+  return std::make_unique<SqliteDb>(std::move(conns), open());
 }
 
 }  // namespace glgrade::server

@@ -1,6 +1,7 @@
 // The SQLite back end's writers: they queue in the process instead of in SQLite's sleeping
-// busy handler, so a writer waiting for its turn holds no connection a reader needs, and a burst
-// of writers on few connections all commit.
+// busy handler, so a writer waiting for its turn holds no connection a reader needs; those
+// queued together are committed together, each in its own savepoint; a burst of writers on few
+// connections all commit.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,6 +9,8 @@
 #include <filesystem>
 #include <future>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -71,6 +74,49 @@ TEST_F(SqliteWriters, AWriterWaitingForItsTurnLeavesTheOtherConnectionToReaders)
   ASSERT_TRUE(answered) << "a read waited for the writers to finish";
   EXPECT_EQ(read.get(), 0) << "the read saw an uncommitted row";
   EXPECT_EQ(db_->query("SELECT COUNT(*) FROM t").at(0).i64(0), 2);
+}
+
+TEST_F(SqliteWriters, WritersQueuedTogetherCommitTogetherAndOneThatThrowsIsUndoneAlone) {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool holding = false, release = false;
+  std::thread first([&] {
+    db_->transact([&](Tx& tx) {
+      tx.exec("INSERT INTO t (n) VALUES (1)");
+      std::unique_lock<std::mutex> lock(mu);
+      holding = true;
+      cv.notify_all();
+      cv.wait(lock, [&] { return release; });
+    });
+  });
+  {
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait(lock, [&] { return holding; });
+  }
+  std::string thrown;
+  std::thread a([&] { db_->exec("INSERT INTO t (n) VALUES (10)"); });
+  std::thread b([&] {
+    try {
+      db_->transact([&](Tx& tx) {
+        tx.exec("INSERT INTO t (n) VALUES (20)");
+        throw std::runtime_error("the caller's own error");
+      });
+    } catch (const std::runtime_error& e) {
+      thrown = e.what();
+    }
+  });
+  std::thread c([&] { db_->exec("INSERT INTO t (n) VALUES (30)"); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // all three queued
+  {
+    std::lock_guard<std::mutex> lock(mu);
+    release = true;
+    cv.notify_all();
+  }
+  for (std::thread* t : {&first, &a, &b, &c}) t->join();
+  EXPECT_EQ(thrown, "the caller's own error");
+  std::vector<int64_t> rows;
+  for (const auto& r : db_->query("SELECT n FROM t ORDER BY n")) rows.push_back(r.i64(0));
+  EXPECT_EQ(rows, (std::vector<int64_t>{1, 10, 30}));
 }
 
 TEST_F(SqliteWriters, ABurstOfWritersOnTwoConnectionsAllCommit) {
