@@ -7,6 +7,7 @@
 #include <sys/vfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -154,6 +155,7 @@ std::unique_ptr<Cgroup> Cgroup::create(const Limits& limits, std::string* why_no
     bool ok = write_file(dir + "/memory.max", std::to_string(limits.memory_bytes)) &&
               write_file(dir + "/pids.max", std::to_string(limits.processes));
     write_file(dir + "/memory.swap.max", "0");
+    write_file(dir + "/cpu.weight", std::to_string(limits.cpu_weight));  // only with +cpu
     if (!ok) {
       *why_not = "cgroup v2: cannot set limits in " + dir;
       return nullptr;
@@ -168,6 +170,18 @@ std::unique_ptr<Cgroup> Cgroup::create(const Limits& limits, std::string* why_no
       return nullptr;
     }
     cg->cpu_ = make_group(v1_mount("cpuacct"), own_path("cpuacct"), name, &why);
+    const std::string shares = std::to_string(std::max(2, limits.cpu_weight * 1024 / 100));
+    const std::string cpu_mount = v1_mount("cpu");
+    if (!cg->cpu_.empty() && cpu_mount == v1_mount("cpuacct")) {
+      write_file(cg->cpu_ + "/cpu.shares", shares);  // cpu,cpuacct mounted together
+    } else if (!cpu_mount.empty()) {
+      std::string ignored;  // without it the step only keeps the host's priority
+      cg->weight_ = make_group(cpu_mount, own_path("cpu"), name, &ignored);
+      if (!cg->weight_.empty() && !write_file(cg->weight_ + "/cpu.shares", shares)) {
+        ::rmdir(cg->weight_.c_str());
+        cg->weight_.clear();
+      }
+    }
     bool ok = write_file(cg->memory_ + "/memory.limit_in_bytes",
                          std::to_string(limits.memory_bytes)) &&
               write_file(cg->pids_ + "/pids.max", std::to_string(limits.processes));
@@ -178,7 +192,7 @@ std::unique_ptr<Cgroup> Cgroup::create(const Limits& limits, std::string* why_no
       return nullptr;
     }
   }
-  for (const std::string* dir : {&cg->memory_, &cg->pids_, &cg->cpu_}) {
+  for (const std::string* dir : {&cg->memory_, &cg->pids_, &cg->cpu_, &cg->weight_}) {
     if (dir->empty()) continue;
     if (cg->v2_ && dir != &cg->memory_) break;
     int fd = ::open((*dir + "/cgroup.procs").c_str(), O_WRONLY | O_CLOEXEC);
@@ -194,7 +208,7 @@ std::unique_ptr<Cgroup> Cgroup::create(const Limits& limits, std::string* why_no
 Cgroup::~Cgroup() {
   for (int fd : procs_fds_) ::close(fd);
   kill_all();
-  for (const std::string* dir : {&cpu_, &pids_, &memory_}) {
+  for (const std::string* dir : {&weight_, &cpu_, &pids_, &memory_}) {
     if (dir->empty()) continue;
     // The last tasks of a dying pid namespace can take a moment to leave the group.
     for (int i = 0; i < 200 && ::rmdir(dir->c_str()) != 0 && errno == EBUSY; ++i) {

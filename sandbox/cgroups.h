@@ -3,8 +3,15 @@
 // Each launch gets its own group (named glgrade-<hostpid>-<n>) nested under the host's own group
 // in each hierarchy, so the limits compose with whatever limits the host itself runs under.
 // cgroup v2 where /sys/fs/cgroup is the unified hierarchy with the memory and pids controllers
-// delegated; cgroup v1 memory + pids (+ cpuacct) otherwise; none at all when neither is writable,
-// in which case the caller falls back to rlimits and says so ("rlimit").
+// delegated; cgroup v1 memory + pids (+ cpuacct, + cpu for the step's weight) otherwise; none at
+// all when neither is writable, in which case the caller falls back to rlimits and says so
+// ("rlimit").
+//
+// The weight matters beyond fairness: bwrap's --new-session puts every box in an autogroup of
+// its own, which the scheduler weighs like the whole service, so three running boxes left the
+// service's HTTP threads a quarter of the CPU (status polls p99 43 ms against 4 ms with no
+// grading). A task in a cgroup other than the root is out of autogroup and weighs its group's
+// weight.
 #pragma once
 
 #include <cstdint>
@@ -38,6 +45,7 @@ class Cgroup {
   Cgroup() = default;
   bool v2_ = false;
   std::string memory_, pids_, cpu_;  // directories (all the same for v2)
+  std::string weight_;  // v1 only: the group in a cpu hierarchy mounted apart from cpuacct
   std::vector<int> procs_fds_;
 };
 

@@ -33,6 +33,10 @@ struct Limits {
   int open_files = 128;
   uint64_t box_bytes = 256ull << 20;     // size of the tmpfs that holds writable files
   uint64_t stack_bytes = 64ull << 20;    // RLIMIT_STACK (added by the sandbox)
+  // The step's share of a busy CPU against the host's other work, as cgroup v2's cpu.weight
+  // (100: as much as any other; v1: cpu.shares = weight * 1024 / 100). Where the cpu
+  // controller cannot be used the step runs at the host's own priority.
+  int cpu_weight = 100;
 };
 
 // A host path made visible inside the box.

@@ -213,6 +213,9 @@ StepLimits::StepLimits() {
   // hand-ins took 200 of the 2-core machine's seconds.
   run.cpu_seconds = 5;
   run.wall_seconds = 10;
+  // A busy machine's CPU goes first to whoever asks a service for an answer (an HTTP thread,
+  // `glgrade` itself), then to the programs: they take every cycle left, among themselves equally.
+  compile.cpu_weight = run.cpu_weight = 10;
   run.memory_bytes = 512ull << 20;
   run.processes = 32;
 }

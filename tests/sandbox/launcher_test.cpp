@@ -5,7 +5,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include "sandbox/chain.h"
@@ -142,6 +144,38 @@ TEST(Launcher, AccountingIsFilled) {
   EXPECT_EQ(r.isolation, "bubblewrap+seccomp");
   EXPECT_GE(r.peak_tasks, 1);
   EXPECT_EQ(run(shell("true"), kUnsafe).isolation, "none (UNSAFE)");
+}
+
+// A box is a session of its own (bwrap --new-session), hence an autogroup of its own, weighed by
+// the scheduler like the whole service: a step's cgroup carries its weight instead.
+TEST(Launcher, AStepRunsAtTheCpuWeightOfItsLimits) {
+  const std::string accounting = host::host_memory_accounting();
+  if (accounting == "rlimit") GTEST_SKIP() << "no writable cgroups on this host";
+  std::string parent, file, want;
+  if (accounting == "cgroup2") {
+    const std::string own = host::host_own_group("");
+    parent = "/sys/fs/cgroup" + (own == "/" ? "" : own);
+    if (host::host_file(parent + "/cgroup.subtree_control").find("cpu") == std::string::npos)
+      GTEST_SKIP() << "the cpu controller is not delegated here";
+    file = "cpu.weight", want = "10";
+  } else {
+    const std::string mount = host::host_v1_mount("cpu"), own = host::host_own_group("cpu");
+    if (mount.empty()) GTEST_SKIP() << "no cpu hierarchy";
+    parent = mount + (own == "/" ? "" : own);
+    file = "cpu.shares", want = "102";  // 10 * 1024 / 100
+  }
+  Spec s = shell("sleep 2");
+  s.limits.cpu_weight = 10;
+  auto proc = start(s, kBox);
+  const std::string prefix = "glgrade-" + std::to_string(::getpid()) + "-";
+  std::string seen;
+  for (const auto& e : std::filesystem::directory_iterator(parent))
+    if (e.path().filename().string().rfind(prefix, 0) == 0)
+      seen = host::host_file(e.path().string() + "/" + file);
+  Result r = proc->wait();
+  EXPECT_EQ(r.verdict, Verdict::ok) << r.detail;
+  while (!seen.empty() && std::isspace(static_cast<unsigned char>(seen.back()))) seen.pop_back();
+  EXPECT_EQ(seen, want) << parent << "/" << prefix << "*/" << file;
 }
 
 TEST(Launcher, BadSpecsAreInternalErrorsNotTheProgramsFault) {
