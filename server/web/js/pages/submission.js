@@ -291,8 +291,10 @@ export async function submissionPage(ctx) {
     polling = true;
     try {
       while (!signal.aborted && !FINAL.has(s.status)) {
-        // Often enough to show each stage of a grading that takes a few seconds.
-        await sleep(500, signal);
+        // Often enough to show each stage of a grading that takes a few seconds; a submission
+        // still queued (at a deadline, for minutes) is asked about less often: at 1000 waiting
+        // hand-ins, polls twice a second each would take a core of a 2-core server.
+        await sleep(s.status === 'queued' ? 2000 : 500, signal);
         if (signal.aborted) return;
         const next = await call(paths.submission(id), { signal });
         const changed = next.stage !== s.stage || next.status !== s.status;
