@@ -23,7 +23,7 @@ struct Config {
   bool no_sandbox = false;  // only for a developer's own programs
   int lease_seconds = 60;   // a job's lease; renewed every third of it while grading
   int max_attempts = 3;     // a job whose worker dies this many times fails
-  int http_threads = 32;
+  int http_threads = 64;
   int token_hours = 12;
   int submit_burst = 5;              // submissions a student may make at once,
   double submit_every_seconds = 12;  // then one per this many seconds

@@ -56,8 +56,12 @@ void Service::install_routes() {
   // A slow client holds one thread for at most these (and the watchdog for headers).
   http_->set_read_timeout(5, 0);
   http_->set_write_timeout(5, 0);
-  http_->set_keep_alive_timeout(5);
-  http_->set_keep_alive_max_count(1000);
+  // A kept-alive connection holds its thread: a page that polls every 2 s (a queued
+  // submission) gives it back between polls, and one polling faster (a running one) after 20
+  // requests, so the pages of a whole class take turns instead of the first comers keeping
+  // every thread.
+  http_->set_keep_alive_timeout(1);
+  http_->set_keep_alive_max_count(20);
   // An answer is written as headers then body: with Nagle's algorithm the body waits for the
   // client's delayed ACK, 40 ms on every JSON answer and every file of the pages.
   http_->set_tcp_nodelay(true);

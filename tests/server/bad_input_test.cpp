@@ -12,6 +12,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -263,6 +264,35 @@ TEST_P(BadInputTest, ABurstOfConnectionsFindsRoomInTheListenQueue) {
   ASSERT_EQ(::getsockopt(listening, IPPROTO_TCP, TCP_INFO, &info, &n), 0);
   // For a listening socket the kernel reports its queue's capacity in tcpi_sacked.
   EXPECT_GE(info.tcpi_sacked, 512u);
+}
+
+// cpp-httplib gives a connection a thread for as long as it is kept alive. A browser's page asks
+// about a waiting submission every 2 s: with connections kept alive 5 s, the first pages to come
+// held every thread for as long as they polled, and everyone else waited for them to stop.
+TEST_P(BadInputTest, PagesPollingOverKeptAliveConnectionsLeaveThreadsForOthers) {
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> pages;
+  for (int i = 0; i < 12; ++i)  // the server has 8 threads
+    pages.emplace_back([&] {
+      httplib::Client c("127.0.0.1", svc_->port());
+      c.set_keep_alive(true);
+      while (!stop) {
+        c.Get("/healthz");
+        for (int k = 0; k < 15 && !stop; ++k)
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // every page has its connection
+  const auto t0 = std::chrono::steady_clock::now();
+  Http h(svc_->port());
+  auto r = h.get("/healthz");
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stop = true;
+  for (std::thread& t : pages) t.join();
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_LT(waited, 4.0) << "served only after " << waited << " s";
 }
 
 TEST_P(BadInputTest, AFloodFromOneTokenIs429AndOthersAreServed) {
