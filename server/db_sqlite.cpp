@@ -173,6 +173,19 @@ class Checkpointer {
   std::thread thread_;
 };
 
+// Runs body() between `begin` and COMMIT; rolled back when anything throws.
+template <typename Body>
+void in_transaction(sqlite3* db, const char* begin, Body&& body) {
+  plain(db, begin);
+  try {
+    body();
+    plain(db, "COMMIT");
+  } catch (...) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
 class SqliteDb : public Db {
  public:
   SqliteDb(std::vector<std::unique_ptr<Conn>> conns, std::unique_ptr<Conn> checkpoints)
@@ -188,15 +201,10 @@ class SqliteDb : public Db {
     for (int attempt = 0;; ++attempt) {
       try {
         pool_->with([&](Conn& c) {
-          plain(c.db, "BEGIN");
-          try {
+          in_transaction(c.db, "BEGIN", [&] {
             SqliteTx tx(c.db);
             fn(tx);
-            plain(c.db, "COMMIT");
-          } catch (...) {
-            sqlite3_exec(c.db, "ROLLBACK", nullptr, nullptr, nullptr);
-            throw;
-          }
+          });
         });
         return;
       } catch (const Busy&) {
@@ -246,8 +254,8 @@ class SqliteDb : public Db {
       for (Pending* p : batch) p->error = nullptr;
       try {
         pool_->with([&](Conn& c) {
-          plain(c.db, "BEGIN IMMEDIATE");  // Busy: another process writes; all again
-          try {
+          // Busy at BEGIN IMMEDIATE: another process writes; all again.
+          in_transaction(c.db, "BEGIN IMMEDIATE", [&] {
             for (Pending* p : batch) {
               plain(c.db, "SAVEPOINT one");
               try {
@@ -266,11 +274,7 @@ class SqliteDb : public Db {
                                 sqlite3_errmsg(c.db));
               }
             }
-            plain(c.db, "COMMIT");
-          } catch (...) {
-            sqlite3_exec(c.db, "ROLLBACK", nullptr, nullptr, nullptr);
-            throw;
-          }
+          });
         });
         break;
       } catch (const Busy&) {

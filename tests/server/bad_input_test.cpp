@@ -58,6 +58,18 @@ class BadInputTest : public ::testing::TestWithParam<std::string> {
     });
     ana_ = std::make_unique<Http>(svc_->user("ana"));
   }
+  // A new client's GET /healthz: its status (0: no answer) and how long it waited.
+  struct Answer {
+    int status = 0;
+    double seconds = 0;
+  };
+  Answer fresh_client_healthz() {
+    const auto t0 = std::chrono::steady_clock::now();
+    Http h(svc_->port());
+    auto r = h.get("/healthz");
+    return {r ? r->status : 0,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  }
   // The answer is the JSON error of `status`, and nothing was kept.
   void refused(const httplib::Result& r, int status, const std::string& words = "") {
     ASSERT_TRUE(r) << "no answer";
@@ -219,16 +231,11 @@ TEST_P(BadInputTest, SlowClientsDoNotStopTheServerServingOthers) {
     }
   });
   // Within the header time-out and a bit, a normal client is served.
-  const auto t0 = std::chrono::steady_clock::now();
-  Http h(svc_->port());
-  auto r = h.get("/healthz");
-  const double waited =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Answer a = fresh_client_healthz();
   stop = true;
   trickle.join();
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 200);
-  EXPECT_LT(waited, 8.0) << "served only after " << waited << " s";
+  EXPECT_EQ(a.status, 200) << "no answer";
+  EXPECT_LT(a.seconds, 8.0) << "served only after " << a.seconds << " s";
   int closed = 0;
   for (int fd : slow) {
     char b;
@@ -283,16 +290,11 @@ TEST_P(BadInputTest, PagesPollingOverKeptAliveConnectionsLeaveThreadsForOthers) 
       }
     });
   std::this_thread::sleep_for(std::chrono::milliseconds(500));  // every page has its connection
-  const auto t0 = std::chrono::steady_clock::now();
-  Http h(svc_->port());
-  auto r = h.get("/healthz");
-  const double waited =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Answer a = fresh_client_healthz();
   stop = true;
   for (std::thread& t : pages) t.join();
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 200);
-  EXPECT_LT(waited, 4.0) << "served only after " << waited << " s";
+  EXPECT_EQ(a.status, 200) << "no answer";
+  EXPECT_LT(a.seconds, 4.0) << "served only after " << a.seconds << " s";
 }
 
 TEST_P(BadInputTest, AFloodFromOneTokenIs429AndOthersAreServed) {

@@ -23,6 +23,41 @@ namespace {
 using server::Db;
 using server::Tx;
 
+// A writer inside its transaction (it inserted 1), holding the writers' turn until release().
+class HeldWriter {
+ public:
+  explicit HeldWriter(Db& db)
+      : thread_([this, &db] {
+          db.transact([&](Tx& tx) {
+            tx.exec("INSERT INTO t (n) VALUES (1)");
+            std::unique_lock<std::mutex> lock(mu_);
+            holding_ = true;
+            cv_.notify_all();
+            cv_.wait(lock, [&] { return release_; });
+          });
+        }) {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait(lock, [&] { return holding_; });
+  }
+  ~HeldWriter() {
+    if (thread_.joinable()) release();
+  }
+  void release() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      release_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool holding_ = false, release_ = false;
+  std::thread thread_;  // last: it starts once the members it uses are made
+};
+
 class SqliteWriters : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -40,22 +75,7 @@ class SqliteWriters : public ::testing::Test {
 };
 
 TEST_F(SqliteWriters, AWriterWaitingForItsTurnLeavesTheOtherConnectionToReaders) {
-  std::mutex mu;
-  std::condition_variable cv;
-  bool holding = false, release = false;
-  std::thread first([&] {
-    db_->transact([&](Tx& tx) {
-      tx.exec("INSERT INTO t (n) VALUES (1)");
-      std::unique_lock<std::mutex> lock(mu);
-      holding = true;
-      cv.notify_all();
-      cv.wait(lock, [&] { return release; });
-    });
-  });
-  {
-    std::unique_lock<std::mutex> lock(mu);
-    cv.wait(lock, [&] { return holding; });
-  }
+  HeldWriter first(*db_);  // inserts 1
   // The second writer must wait for the first; before the writers queued in the process, it
   // waited holding the pool's second (and last) connection.
   std::thread second([&] { db_->exec("INSERT INTO t (n) VALUES (2)"); });
@@ -64,12 +84,7 @@ TEST_F(SqliteWriters, AWriterWaitingForItsTurnLeavesTheOtherConnectionToReaders)
                          [&] { return db_->query("SELECT COUNT(*) FROM t").at(0).i64(0); });
   // Before, the read waited for the second writer's busy timeout (5 s) to give the connection up.
   const bool answered = read.wait_for(std::chrono::seconds(3)) == std::future_status::ready;
-  {
-    std::lock_guard<std::mutex> lock(mu);
-    release = true;
-    cv.notify_all();
-  }
-  first.join();
+  first.release();
   second.join();
   ASSERT_TRUE(answered) << "a read waited for the writers to finish";
   EXPECT_EQ(read.get(), 0) << "the read saw an uncommitted row";
@@ -77,22 +92,7 @@ TEST_F(SqliteWriters, AWriterWaitingForItsTurnLeavesTheOtherConnectionToReaders)
 }
 
 TEST_F(SqliteWriters, WritersQueuedTogetherCommitTogetherAndOneThatThrowsIsUndoneAlone) {
-  std::mutex mu;
-  std::condition_variable cv;
-  bool holding = false, release = false;
-  std::thread first([&] {
-    db_->transact([&](Tx& tx) {
-      tx.exec("INSERT INTO t (n) VALUES (1)");
-      std::unique_lock<std::mutex> lock(mu);
-      holding = true;
-      cv.notify_all();
-      cv.wait(lock, [&] { return release; });
-    });
-  });
-  {
-    std::unique_lock<std::mutex> lock(mu);
-    cv.wait(lock, [&] { return holding; });
-  }
+  HeldWriter first(*db_);  // inserts 1
   std::string thrown;
   std::thread a([&] { db_->exec("INSERT INTO t (n) VALUES (10)"); });
   std::thread b([&] {
@@ -107,12 +107,8 @@ TEST_F(SqliteWriters, WritersQueuedTogetherCommitTogetherAndOneThatThrowsIsUndon
   });
   std::thread c([&] { db_->exec("INSERT INTO t (n) VALUES (30)"); });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // all three queued
-  {
-    std::lock_guard<std::mutex> lock(mu);
-    release = true;
-    cv.notify_all();
-  }
-  for (std::thread* t : {&first, &a, &b, &c}) t->join();
+  first.release();
+  for (std::thread* t : {&a, &b, &c}) t->join();
   EXPECT_EQ(thrown, "the caller's own error");
   std::vector<int64_t> rows;
   for (const auto& r : db_->query("SELECT n FROM t ORDER BY n")) rows.push_back(r.i64(0));
