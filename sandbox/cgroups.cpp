@@ -94,7 +94,10 @@ std::string own_path(const std::string& name) {
   return {};
 }
 
-// Groups left behind by a host that died (its pid no longer exists) are removed when empty.
+// Groups left behind by a host that died (its pid no longer exists) are emptied and removed.
+// Emptied: when a host dies while one of its boxes starts, bwrap's --die-with-parent can miss
+// (its pid 1 sets PR_SET_PDEATHSIG after the outer bwrap is gone, bubblewrap issue #633) and the
+// box's pid 1 sleeps on for ever in the dead host's group; its group is the one handle on it.
 void sweep_stale(const std::string& parent) {
   DIR* d = ::opendir(parent.c_str());
   if (!d) return;
@@ -102,7 +105,12 @@ void sweep_stale(const std::string& parent) {
     long pid = 0;
     if (std::sscanf(e->d_name, "glgrade-%ld-", &pid) != 1 || pid <= 0) continue;
     if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
-    ::rmdir((parent + "/" + e->d_name).c_str());
+    const std::string dir = parent + "/" + e->d_name;
+    for (int round = 0; round < 100 && ::rmdir(dir.c_str()) != 0 && errno == EBUSY; ++round) {
+      std::istringstream tasks(read_small_file(dir + "/cgroup.procs"));
+      for (pid_t task; tasks >> task;) ::kill(task, SIGKILL);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
   }
   ::closedir(d);
 }

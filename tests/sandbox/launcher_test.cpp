@@ -2,12 +2,17 @@
 // the box: descriptors, environment, stdin, caps, the wall clock, accounting.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "sandbox/chain.h"
@@ -176,6 +181,54 @@ TEST(Launcher, AStepRunsAtTheCpuWeightOfItsLimits) {
   EXPECT_EQ(r.verdict, Verdict::ok) << r.detail;
   while (!seen.empty() && std::isspace(static_cast<unsigned char>(seen.back()))) seen.pop_back();
   EXPECT_EQ(seen, want) << parent << "/" << prefix << "*/" << file;
+}
+
+// A host that dies while a box starts can leave the box's pid 1 behind (bwrap's
+// --die-with-parent misses when the outer bwrap is killed first): it sleeps in the dead host's
+// group. The next launch of any host kills what such a group holds and removes it.
+TEST(Launcher, WhatADeadHostLeftInItsGroupIsKilledByTheNextLaunch) {
+  const std::string accounting = host::host_memory_accounting();
+  if (accounting == "rlimit") GTEST_SKIP() << "no writable cgroups on this host";
+  std::string parent;
+  if (accounting == "cgroup2") {
+    const std::string own = host::host_own_group("");
+    parent = "/sys/fs/cgroup" + (own == "/" ? "" : own);
+  } else {
+    const std::string own = host::host_own_group("pids");
+    parent = host::host_v1_mount("pids") + (own == "/" ? "" : own);
+  }
+  const pid_t dead = ::fork();
+  if (dead == 0) _exit(0);
+  ASSERT_GT(dead, 0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string group = parent + "/glgrade-" + std::to_string(dead) + "-0";
+  ASSERT_EQ(::mkdir(group.c_str(), 0700), 0) << group << ": " << std::strerror(errno);
+  const pid_t left = ::fork();
+  if (left == 0) {
+    ::pause();
+    _exit(0);
+  }
+  ASSERT_GT(left, 0);
+  {
+    std::ofstream procs(group + "/cgroup.procs");
+    procs << left << std::flush;
+    ASSERT_TRUE(procs.good()) << "cannot move a process into " << group;
+  }
+  EXPECT_EQ(run(shell("true"), kBox).verdict, Verdict::ok);
+  int status = 0;
+  pid_t reaped = 0;
+  for (int i = 0; i < 200 && reaped == 0; ++i) {
+    reaped = ::waitpid(left, &status, WNOHANG);
+    if (reaped == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (reaped == 0) {  // leave nothing behind, whatever the outcome
+    ::kill(left, SIGKILL);
+    ::waitpid(left, nullptr, 0);
+  }
+  ::rmdir(group.c_str());
+  ASSERT_EQ(reaped, left) << "the left-behind process still runs";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  EXPECT_FALSE(std::filesystem::exists(group));
 }
 
 TEST(Launcher, BadSpecsAreInternalErrorsNotTheProgramsFault) {
