@@ -98,14 +98,31 @@ std::string own_path(const std::string& name) {
 // Emptied: when a host dies while one of its boxes starts, bwrap's --die-with-parent can miss
 // (its pid 1 sets PR_SET_PDEATHSIG after the outer bwrap is gone, bubblewrap issue #633) and the
 // box's pid 1 sleeps on for ever in the dead host's group; its group is the one handle on it.
+// Only a host of our own pid namespace can be known dead by its pid: the name carries the
+// namespace, and a group of another namespace's host is never emptied (at most removed if empty).
+std::string pid_namespace() {
+  char link[64] = {};
+  const ssize_t n = ::readlink("/proc/self/ns/pid", link, sizeof link - 1);
+  std::string ns = n > 0 ? std::string(link, n) : "";  // "pid:[4026531836]"
+  const size_t a = ns.find('['), b = ns.find(']');
+  return a != std::string::npos && b != std::string::npos ? ns.substr(a + 1, b - a - 1) : "0";
+}
+
 void sweep_stale(const std::string& parent) {
   DIR* d = ::opendir(parent.c_str());
   if (!d) return;
+  static const std::string own_ns = pid_namespace();
   while (dirent* e = ::readdir(d)) {
-    long pid = 0;
-    if (std::sscanf(e->d_name, "glgrade-%ld-", &pid) != 1 || pid <= 0) continue;
+    long pid = 0, n = 0;
+    char ns[32] = {};
+    const int got = std::sscanf(e->d_name, "glgrade-%ld-%ld-%31[0-9]", &pid, &n, ns);
+    if (got < 1 || pid <= 0) continue;
     if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
     const std::string dir = parent + "/" + e->d_name;
+    if (got < 3 || own_ns != ns) {
+      ::rmdir(dir.c_str());
+      continue;
+    }
     for (int round = 0; round < 100 && ::rmdir(dir.c_str()) != 0 && errno == EBUSY; ++round) {
       std::istringstream tasks(read_small_file(dir + "/cgroup.procs"));
       for (pid_t task; tasks >> task;) ::kill(task, SIGKILL);
@@ -117,7 +134,8 @@ void sweep_stale(const std::string& parent) {
 
 std::string unique_name() {
   static std::atomic<unsigned> counter{0};
-  return "glgrade-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  static const std::string ns = pid_namespace();
+  return "glgrade-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + ns;
 }
 
 std::string make_group(const std::string& mount, const std::string& own, const std::string& name,

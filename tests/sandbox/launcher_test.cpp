@@ -14,6 +14,8 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "sandbox/chain.h"
 #include "sandbox/mounts.h"
@@ -185,7 +187,8 @@ TEST(Launcher, AStepRunsAtTheCpuWeightOfItsLimits) {
 
 // A host that dies while a box starts can leave the box's pid 1 behind (bwrap's
 // --die-with-parent misses when the outer bwrap is killed first): it sleeps in the dead host's
-// group. The next launch of any host kills what such a group holds and removes it.
+// group. The next launch of any host kills what such a group holds and removes it; a group of a
+// host in another pid namespace (whose pid means nothing here) is left alone.
 TEST(Launcher, WhatADeadHostLeftInItsGroupIsKilledByTheNextLaunch) {
   const std::string accounting = host::host_memory_accounting();
   if (accounting == "rlimit") GTEST_SKIP() << "no writable cgroups on this host";
@@ -197,38 +200,48 @@ TEST(Launcher, WhatADeadHostLeftInItsGroupIsKilledByTheNextLaunch) {
     const std::string own = host::host_own_group("pids");
     parent = host::host_v1_mount("pids") + (own == "/" ? "" : own);
   }
+  char link[64] = {};
+  ASSERT_GT(::readlink("/proc/self/ns/pid", link, sizeof link - 1), 0);
+  std::string ns = link;  // "pid:[4026531836]"
+  ns = ns.substr(ns.find('[') + 1, ns.find(']') - ns.find('[') - 1);
   const pid_t dead = ::fork();
   if (dead == 0) _exit(0);
   ASSERT_GT(dead, 0);
   ::waitpid(dead, nullptr, 0);
-  const std::string group = parent + "/glgrade-" + std::to_string(dead) + "-0";
-  ASSERT_EQ(::mkdir(group.c_str(), 0700), 0) << group << ": " << std::strerror(errno);
-  const pid_t left = ::fork();
-  if (left == 0) {
-    ::pause();
-    _exit(0);
-  }
-  ASSERT_GT(left, 0);
-  {
+  // One group of the dead host of our namespace, one of a host of another namespace.
+  const std::string ours = parent + "/glgrade-" + std::to_string(dead) + "-0-" + ns;
+  const std::string theirs = parent + "/glgrade-" + std::to_string(dead) + "-1-1";
+  std::vector<std::pair<std::string, pid_t>> left;
+  for (const std::string& group : {ours, theirs}) {
+    ASSERT_EQ(::mkdir(group.c_str(), 0700), 0) << group << ": " << std::strerror(errno);
+    const pid_t p = ::fork();
+    if (p == 0) {
+      ::pause();
+      _exit(0);
+    }
+    ASSERT_GT(p, 0);
+    left.emplace_back(group, p);
     std::ofstream procs(group + "/cgroup.procs");
-    procs << left << std::flush;
+    procs << p << std::flush;
     ASSERT_TRUE(procs.good()) << "cannot move a process into " << group;
   }
   EXPECT_EQ(run(shell("true"), kBox).verdict, Verdict::ok);
   int status = 0;
   pid_t reaped = 0;
   for (int i = 0; i < 200 && reaped == 0; ++i) {
-    reaped = ::waitpid(left, &status, WNOHANG);
+    reaped = ::waitpid(left[0].second, &status, WNOHANG);
     if (reaped == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (reaped == 0) {  // leave nothing behind, whatever the outcome
-    ::kill(left, SIGKILL);
-    ::waitpid(left, nullptr, 0);
+  const bool theirs_alive = ::waitpid(left[1].second, nullptr, WNOHANG) == 0;
+  for (const auto& [group, p] : left) {  // leave nothing behind, whatever the outcome
+    ::kill(p, SIGKILL);
+    ::waitpid(p, nullptr, 0);
+    for (int i = 0; i < 100 && ::rmdir(group.c_str()) != 0 && errno == EBUSY; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ::rmdir(group.c_str());
-  ASSERT_EQ(reaped, left) << "the left-behind process still runs";
+  ASSERT_EQ(reaped, left[0].second) << "the left-behind process still runs";
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-  EXPECT_FALSE(std::filesystem::exists(group));
+  EXPECT_TRUE(theirs_alive) << "a group of another pid namespace's host was emptied";
 }
 
 TEST(Launcher, BadSpecsAreInternalErrorsNotTheProgramsFault) {
