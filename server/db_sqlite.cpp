@@ -125,8 +125,8 @@ void plain(sqlite3* db, const char* sql) {
 
 // Checkpoints (copying the WAL back into the database file, and its fsync) run on a thread of
 // their own: SQLite's automatic checkpoint runs inside the COMMIT that crossed the WAL's 1000
-// pages, so one submission in a few waited for the evidence PNGs of many grades to be copied,
-// holding the writers' turn meanwhile. The pool's connections only count the WAL's pages.
+// pages, so the writer whose commit crossed it waited for the evidence PNGs of many grades to be
+// copied, holding the writers' turn meanwhile. The pool's connections only count the pages.
 class Checkpointer {
  public:
   explicit Checkpointer(std::unique_ptr<Conn> own) : own_(std::move(own)) {
