@@ -1,11 +1,11 @@
 // Instructors upload a rubric with its reference solution: parsed and checked as `glgrade check`
 // does, kept as a draft with the reference's frames to look at, and made live by publishing it.
 #include <filesystem>
-#include <fstream>
 #include <regex>
 
 #include "api.h"
 #include "auth.h"
+#include "common/read_file.h"
 #include "harness/grade/check.h"
 #include "harness/grade/references.h"
 #include "uploads.h"
@@ -14,11 +14,6 @@ namespace glgrade::server {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 // A new rubric has no golden hashes; the check says so, and publishing records the frames the
 // instructor saw. Every other problem refuses the upload.
@@ -95,13 +90,14 @@ void Api::install_rubrics(httplib::Server& s) {
            const fs::path folder = fs::path(r->path).parent_path();
            for (const auto& e : fs::directory_iterator(folder))
              if (e.is_regular_file())
-               keep.push_back({e.path().filename().string(), read_file(e.path())});
+               keep.push_back({e.path().filename().string(),
+                               glgrade::read_file(e.path().string(), kMaxKeptFileBytes)});
            json frames = json::array();
            const std::string base = "/api/v1/courses/" + course + "/drafts/" + r->version;
            for (size_t i = 0; i < ref.scenarios.size() && i < r->scenarios.size(); ++i)
              for (const auto& [capture, file] : ref.scenarios[i].frame_files) {
                const std::string n = r->scenarios[i].id + "/" + capture + ".png";
-               keep.push_back({"frames/" + n, read_file(file)});
+               keep.push_back({"frames/" + n, glgrade::read_file(file, kMaxKeptFileBytes)});
                frames.push_back({{"scenario", r->scenarios[i].id},
                                  {"capture", capture},
                                  {"url", base + "/files/" + n}});

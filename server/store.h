@@ -43,6 +43,10 @@ struct NamedBytes {
   std::string name, bytes;
 };
 
+// A file the grader wrote (evidence, frames, run.json) or a rubric's, read to be kept in the
+// database: at most as much as one run's results channel may carry (run::kResultsCap).
+inline constexpr size_t kMaxKeptFileBytes = 512ull << 20;
+
 struct Submission {
   int64_t id = 0;
   int64_t user_id = 0;

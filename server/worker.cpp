@@ -5,9 +5,9 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 
 #include "auth.h"
+#include "common/read_file.h"
 #include "harness/grade/pipeline.h"
 #include "harness/grade/references.h"
 #include "run/pool.h"
@@ -19,11 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // What a grade keeps besides grade.json: the evidence, each run's frames and run.json.
 std::vector<NamedBytes> outputs_of(const std::string& out_dir) {
   std::vector<NamedBytes> out;
@@ -34,7 +29,7 @@ std::vector<NamedBytes> outputs_of(const std::string& out_dir) {
     if (rel == "grade.json" || rel == "feedback.md") continue;  // made again from grade_json
     const std::string ext = it->path().extension().string();
     if (ext != ".png" && ext != ".json") continue;
-    out.push_back({rel, read_file(it->path())});
+    out.push_back({rel, glgrade::read_file(it->path().string(), kMaxKeptFileBytes)});
   }
   return out;
 }
@@ -239,8 +234,8 @@ void Workers::grade_job(int index, const Job& job, void* pool_ptr) {
     const grade::Runs ref = grade::reference_runs(*rubric, env);
     for (size_t i = 0; i < ref.scenarios.size() && i < rubric->scenarios.size(); ++i)
       for (const auto& [capture, file] : ref.scenarios[i].frame_files)
-        rec.outputs.push_back(
-            {"reference/" + rubric->scenarios[i].id + "/" + capture + ".png", read_file(file)});
+        rec.outputs.push_back({"reference/" + rubric->scenarios[i].id + "/" + capture + ".png",
+                               glgrade::read_file(file, kMaxKeptFileBytes)});
     finish_renewing();
     if (g.result.verdict == "internal_error") {
       // The grader's fault, never the student's: tried again, up to max_attempts.

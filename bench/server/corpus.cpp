@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
+
+#include "common/read_file.h"
 
 namespace glgrade::bench {
 namespace fs = std::filesystem;
@@ -14,10 +15,9 @@ using nlohmann::json;
 
 namespace {
 
+// A rubric or a lab program: far below what one submission may be (4 MiB).
 std::string read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + p.string());
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return glgrade::read_file(p.string(), 4u << 20);
 }
 
 // The rubric's file name with the program's own extension (a variant may be C++ where the lab

@@ -8,10 +8,10 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <thread>
 
+#include "common/read_file.h"
 #include "temp_postgres.h"
 
 namespace glgrade::test {
@@ -33,9 +33,7 @@ std::string source_path(const std::string& rel) {
 }
 
 std::string read_source(const std::string& rel) {
-  std::ifstream in(source_path(rel), std::ios::binary);
-  if (!in) throw std::runtime_error("missing " + rel);
-  return std::string(std::istreambuf_iterator<char>(in), {});
+  return glgrade::read_file(source_path(rel), 4u << 20);  // a lab program or a rubric
 }
 
 std::string server_bin() {
