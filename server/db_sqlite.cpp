@@ -10,7 +10,6 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
-#include <optional>
 #include <thread>
 
 #include "db.h"
@@ -141,15 +140,19 @@ class Checkpointer {
     thread_.join();
     sqlite3_wal_checkpoint_v2(own_->db, nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
   }
-  void watch(sqlite3* db) {
-    sqlite3_wal_autocheckpoint(db, 0);
-    sqlite3_wal_hook(
-        db,
-        [](void* self, sqlite3*, const char*, int pages) {
-          if (pages >= kPages) static_cast<Checkpointer*>(self)->cv_.notify_one();
-          return SQLITE_OK;
-        },
-        this);
+  // The connections' own automatic checkpoints off; each commit tells this thread the WAL's size.
+  std::vector<std::unique_ptr<Conn>> watch(std::vector<std::unique_ptr<Conn>> conns) {
+    for (const auto& c : conns) {
+      sqlite3_wal_autocheckpoint(c->db, 0);
+      sqlite3_wal_hook(
+          c->db,
+          [](void* self, sqlite3*, const char*, int pages) {
+            if (pages >= kPages) static_cast<Checkpointer*>(self)->cv_.notify_one();
+            return SQLITE_OK;
+          },
+          this);
+    }
+    return conns;
   }
 
  private:
@@ -189,10 +192,7 @@ void in_transaction(sqlite3* db, const char* begin, Body&& body) {
 class SqliteDb : public Db {
  public:
   SqliteDb(std::vector<std::unique_ptr<Conn>> conns, std::unique_ptr<Conn> checkpoints)
-      : checkpointer_(std::move(checkpoints)) {
-    for (auto& c : conns) checkpointer_.watch(c->db);
-    pool_.emplace(std::move(conns));
-  }
+      : checkpointer_(std::move(checkpoints)), pool_(checkpointer_.watch(std::move(conns))) {}
   Dialect dialect() const override { return Dialect::sqlite; }
   const char* name() const override { return "sqlite"; }
 
@@ -200,7 +200,7 @@ class SqliteDb : public Db {
     if (mode == Mode::write) return write(fn);
     for (int attempt = 0;; ++attempt) {
       try {
-        pool_->with([&](Conn& c) {
+        pool_.with([&](Conn& c) {
           in_transaction(c.db, "BEGIN", [&] {
             SqliteTx tx(c.db);
             fn(tx);
@@ -253,7 +253,7 @@ class SqliteDb : public Db {
     for (int attempt = 0;; ++attempt) {
       for (Pending* p : batch) p->error = nullptr;
       try {
-        pool_->with([&](Conn& c) {
+        pool_.with([&](Conn& c) {
           // Busy at BEGIN IMMEDIATE: another process writes; all again.
           in_transaction(c.db, "BEGIN IMMEDIATE", [&] {
             for (Pending* p : batch) {
@@ -298,7 +298,7 @@ class SqliteDb : public Db {
   std::condition_variable queue_cv_;
   std::vector<Pending*> queue_;  // writers waiting; they hold no connection meanwhile
   bool leading_ = false;         // a writer is committing a batch
-  std::optional<ConnectionPool<Conn>> pool_;
+  ConnectionPool<Conn> pool_;
 };
 
 }  // namespace
