@@ -100,18 +100,20 @@ std::string own_path(const std::string& name) {
 // box's pid 1 sleeps on for ever in the dead host's group; its group is the one handle on it.
 // Only a host of our own pid namespace can be known dead by its pid: the name carries the
 // namespace, and a group of another namespace's host is never emptied (at most removed if empty).
-std::string pid_namespace() {
-  char link[64] = {};
-  const ssize_t n = ::readlink("/proc/self/ns/pid", link, sizeof link - 1);
-  std::string ns = n > 0 ? std::string(link, n) : "";  // "pid:[4026531836]"
-  const size_t a = ns.find('['), b = ns.find(']');
-  return a != std::string::npos && b != std::string::npos ? ns.substr(a + 1, b - a - 1) : "0";
+const std::string& own_pid_namespace() {
+  static const std::string ns = [] {
+    char link[64] = {};
+    const ssize_t n = ::readlink("/proc/self/ns/pid", link, sizeof link - 1);
+    const std::string s = n > 0 ? std::string(link, n) : "";  // "pid:[4026531836]"
+    const size_t a = s.find('['), b = s.find(']');
+    return a != std::string::npos && b != std::string::npos ? s.substr(a + 1, b - a - 1) : "0";
+  }();
+  return ns;
 }
 
 void sweep_stale(const std::string& parent) {
   DIR* d = ::opendir(parent.c_str());
   if (!d) return;
-  static const std::string own_ns = pid_namespace();
   while (dirent* e = ::readdir(d)) {
     long pid = 0, n = 0;
     char ns[32] = {};
@@ -119,7 +121,7 @@ void sweep_stale(const std::string& parent) {
     if (got < 1 || pid <= 0) continue;
     if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
     const std::string dir = parent + "/" + e->d_name;
-    if (got < 3 || own_ns != ns) {
+    if (got < 3 || own_pid_namespace() != ns) {
       ::rmdir(dir.c_str());
       continue;
     }
@@ -134,8 +136,8 @@ void sweep_stale(const std::string& parent) {
 
 std::string unique_name() {
   static std::atomic<unsigned> counter{0};
-  static const std::string ns = pid_namespace();
-  return "glgrade-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + ns;
+  return "glgrade-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
+         own_pid_namespace();
 }
 
 std::string make_group(const std::string& mount, const std::string& own, const std::string& name,

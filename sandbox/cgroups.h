@@ -1,7 +1,8 @@
 // Per-launch control groups: memory, process count and total CPU of the whole process tree.
 //
-// Each launch gets its own group (named glgrade-<hostpid>-<n>-<host pid namespace>) nested under the host's own group
-// in each hierarchy, so the limits compose with whatever limits the host itself runs under.
+// Each launch gets its own group (named glgrade-<hostpid>-<n>-<host's pid namespace>) nested
+// under the host's own group in each hierarchy, so the limits compose with whatever limits the
+// host itself runs under.
 // cgroup v2 where /sys/fs/cgroup is the unified hierarchy with the memory and pids controllers
 // delegated; cgroup v1 memory + pids (+ cpuacct, + cpu for the step's weight) otherwise; none at
 // all when neither is writable, in which case the caller falls back to rlimits and says so
