@@ -169,6 +169,7 @@ void Service::start() {
   if (port_ <= 0)
     throw std::runtime_error("cannot listen on " + config_.host + ":" +
                              std::to_string(config_.port));
+  http_->set_socket_options(httplib::default_socket_options);  // `listening` goes with start()
   if (listening >= 0 && ::listen(listening, kListenQueue) != 0)
     throw std::runtime_error(std::string("cannot lengthen the listen queue: ") +
                              std::strerror(errno));
