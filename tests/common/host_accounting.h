@@ -44,11 +44,25 @@ inline std::string host_v1_mount(const std::string& controller) {
   return "";
 }
 
-inline std::string host_memory_accounting() {
+inline bool host_is_cgroup2() {
   struct statfs s {};
-  if (::statfs("/sys/fs/cgroup", &s) == 0 && s.f_type == CGROUP2_SUPER_MAGIC) {
+  return ::statfs("/sys/fs/cgroup", &s) == 0 && s.f_type == CGROUP2_SUPER_MAGIC;
+}
+
+// Our own group's folder: in the unified hierarchy on cgroup v2, else in the v1 hierarchy of
+// `controller` ("" when that hierarchy is not mounted).
+inline std::string host_group_dir(const std::string& controller) {
+  const bool v2 = host_is_cgroup2();
+  const std::string mount = v2 ? "/sys/fs/cgroup" : host_v1_mount(controller);
+  if (mount.empty()) return "";
+  const std::string own = host_own_group(v2 ? "" : controller);
+  return mount + (own == "/" ? "" : own);
+}
+
+inline std::string host_memory_accounting() {
+  if (host_is_cgroup2()) {
     const std::string own = host_own_group("");
-    const std::string dir = "/sys/fs/cgroup" + (own == "/" ? "" : own);
+    const std::string dir = host_group_dir("");
     auto has = [](const std::string& list) {
       return (" " + list).find(" memory") != std::string::npos &&
              (" " + list).find(" pids") != std::string::npos;
@@ -61,10 +75,8 @@ inline std::string host_memory_accounting() {
     return "rlimit";
   }
   for (const char* c : {"memory", "pids"}) {
-    const std::string mount = host_v1_mount(c);
-    const std::string own = host_own_group(c);
-    if (mount.empty() || ::access((mount + (own == "/" ? "" : own)).c_str(), W_OK) != 0)
-      return "rlimit";
+    const std::string dir = host_group_dir(c);
+    if (dir.empty() || ::access(dir.c_str(), W_OK) != 0) return "rlimit";
   }
   return "cgroup1";
 }

@@ -158,17 +158,14 @@ TEST(Launcher, AccountingIsFilled) {
 TEST(Launcher, AStepRunsAtTheCpuWeightOfItsLimits) {
   const std::string accounting = host::host_memory_accounting();
   if (accounting == "rlimit") GTEST_SKIP() << "no writable cgroups on this host";
-  std::string parent, file, want;
+  const std::string parent = host::host_group_dir("cpu");
+  if (parent.empty()) GTEST_SKIP() << "no cpu hierarchy";
+  std::string file, want;
   if (accounting == "cgroup2") {
-    const std::string own = host::host_own_group("");
-    parent = "/sys/fs/cgroup" + (own == "/" ? "" : own);
     if (host::host_file(parent + "/cgroup.subtree_control").find("cpu") == std::string::npos)
       GTEST_SKIP() << "the cpu controller is not delegated here";
     file = "cpu.weight", want = "10";
   } else {
-    const std::string mount = host::host_v1_mount("cpu"), own = host::host_own_group("cpu");
-    if (mount.empty()) GTEST_SKIP() << "no cpu hierarchy";
-    parent = mount + (own == "/" ? "" : own);
     file = "cpu.shares", want = "102";  // 10 * 1024 / 100
   }
   Spec s = shell("sleep 2");
@@ -192,14 +189,7 @@ TEST(Launcher, AStepRunsAtTheCpuWeightOfItsLimits) {
 TEST(Launcher, WhatADeadHostLeftInItsGroupIsKilledByTheNextLaunch) {
   const std::string accounting = host::host_memory_accounting();
   if (accounting == "rlimit") GTEST_SKIP() << "no writable cgroups on this host";
-  std::string parent;
-  if (accounting == "cgroup2") {
-    const std::string own = host::host_own_group("");
-    parent = "/sys/fs/cgroup" + (own == "/" ? "" : own);
-  } else {
-    const std::string own = host::host_own_group("pids");
-    parent = host::host_v1_mount("pids") + (own == "/" ? "" : own);
-  }
+  const std::string parent = host::host_group_dir("pids");
   char link[64] = {};
   ASSERT_GT(::readlink("/proc/self/ns/pid", link, sizeof link - 1), 0);
   std::string ns = link;  // "pid:[4026531836]"
