@@ -11,6 +11,7 @@ add_library(glgrade_server STATIC
   db_postgres.cpp
   store.cpp
   store_queue.cpp
+  queue_pace.cpp
   auth.cpp
   catalog.cpp
   http.cpp

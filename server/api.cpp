@@ -1,5 +1,7 @@
 #include "api.h"
 
+#include <cmath>
+
 #include "auth.h"
 #include "harness/grade/pipeline.h"
 #include "slow_clients.h"
@@ -21,7 +23,8 @@ Api::Api(const Config& config, Store& store, Catalog& catalog, Metrics& metrics,
       on_enqueue_(std::move(on_enqueue)),
       per_token_(config.requests_per_second, config.request_burst),
       per_student_submit_(1.0 / std::max(0.001, config.submit_every_seconds), config.submit_burst),
-      per_login_(10.0 / 60, 10) {}
+      per_login_(10.0 / 60, 10),
+      pace_(store) {}
 
 Api::Handler Api::open(Handler h) {
   return [this, h = std::move(h)](const httplib::Request& req, httplib::Response& res) {
@@ -168,6 +171,22 @@ json Api::submission_json(const Submission& s, bool links) {
                   {"feedback", base + "/feedback?lang=ro"},
                   {"gradescope", base + "/gradescope"}};
   }
+  return j;
+}
+
+json Api::status_json(const Submission& s) {
+  json j = submission_json(s, true);
+  std::optional<double> eta_s;
+  if (s.status == "queued") {
+    // Null when its job is already being claimed, or a regrade has not made one yet.
+    const std::optional<int64_t> ahead = store_.jobs_ahead(s.id);
+    const std::optional<double> rate = pace_.jobs_per_second();
+    if (ahead && rate) eta_s = std::round((*ahead + 1) / *rate);
+    j["queue"] = {{"ahead", ahead ? json(*ahead) : json(nullptr)},
+                  {"eta_s", eta_s ? json(*eta_s) : json(nullptr)},
+                  {"jobs_per_minute", rate ? json(std::round(*rate * 600) / 10) : json(nullptr)}};
+  }
+  if (const int ms = poll_after_ms(s.status, eta_s)) j["poll_after_ms"] = ms;
   return j;
 }
 

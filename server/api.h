@@ -15,6 +15,7 @@
 #include "config.h"
 #include "http.h"
 #include "metrics.h"
+#include "queue_pace.h"
 #include "store.h"
 
 namespace glgrade::server {
@@ -63,6 +64,8 @@ class Api {
 
   json assignment_json(const Caller& c, const Assignment& a, bool details);
   json submission_json(const Submission& s, bool links);
+  // The status a page polls: the submission, and while it waits its place in the queue.
+  json status_json(const Submission& s);
   int64_t submit(const Caller& c, const httplib::Request& req, json* answer);
 
   const Config& config_;
@@ -71,6 +74,7 @@ class Api {
   Metrics& metrics_;
   std::function<void()> on_enqueue_;
   RateLimiter per_token_, per_student_submit_, per_login_;
+  Pace pace_;
   SlowClientGuard* guard_ = nullptr;
 };
 

@@ -83,7 +83,11 @@ void Api::install_submissions(httplib::Server& s) {
 
   s.Get("/api/v1/submissions/" + kId,
         authed([this](const Caller& c, const httplib::Request& req, httplib::Response& res) {
-          send_json(res, 200, submission_json(require_submission(c, id_of(req)), true));
+          const json j = status_json(require_submission(c, id_of(req)));
+          if (j.contains("poll_after_ms"))  // GitHub's name for it, in seconds
+            res.set_header("X-Poll-Interval",
+                           std::to_string((j["poll_after_ms"].get<int>() + 999) / 1000));
+          send_json(res, 200, j);
         }));
 
   s.Get("/api/v1/submissions/" + kId + "/grade",

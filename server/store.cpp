@@ -48,6 +48,7 @@ const char* kSchema[] = {
     " created_ms BIGINT NOT NULL, finished_ms BIGINT, error TEXT)",
     "CREATE INDEX IF NOT EXISTS jobs_by_state ON jobs(state, id)",
     "CREATE INDEX IF NOT EXISTS jobs_by_submission ON jobs(submission_id)",
+    "CREATE INDEX IF NOT EXISTS jobs_by_finish ON jobs(state, finished_ms)",
     "CREATE TABLE IF NOT EXISTS grades (job_id BIGINT PRIMARY KEY REFERENCES jobs(id),"
     " submission_id BIGINT NOT NULL, score DOUBLE PRECISION NOT NULL,"
     " max_score DOUBLE PRECISION NOT NULL, verdict TEXT NOT NULL, rubric_version TEXT NOT NULL,"

@@ -172,6 +172,14 @@ class Store {
   std::map<std::string, int64_t> jobs_by_state();
   std::map<std::string, int64_t> submissions_by_verdict();
   int64_t grades_of(int64_t submission_id);  // how many grades were ever written for it
+  // Jobs waiting before the submission's own (claim takes the oldest first); null unless its
+  // job waits.
+  std::optional<int64_t> jobs_ahead(int64_t submission_id);
+  // Jobs graded since `since_ms`, with the first and last finish times (for the queue's pace).
+  struct Finished {
+    int64_t count = 0, first_ms = 0, last_ms = 0;
+  };
+  Finished finished_since(int64_t since_ms);
 
  private:
   void migrate();

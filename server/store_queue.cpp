@@ -191,6 +191,23 @@ int64_t Store::grades_of(int64_t submission_id) {
       .i64(0);
 }
 
+std::optional<int64_t> Store::jobs_ahead(int64_t submission_id) {
+  const Rows r = db_->query(
+      "SELECT (SELECT COUNT(*) FROM jobs b WHERE b.state = 'available' AND b.id < j.id)"
+      " FROM jobs j WHERE j.submission_id = $1 AND j.state = 'available' ORDER BY j.id LIMIT 1",
+      {submission_id});
+  if (r.empty()) return std::nullopt;
+  return r[0].i64(0);
+}
+
+Store::Finished Store::finished_since(int64_t since_ms) {
+  const Rows r = db_->query(
+      "SELECT COUNT(*), COALESCE(MIN(finished_ms), 0), COALESCE(MAX(finished_ms), 0) FROM jobs"
+      " WHERE state = 'done' AND finished_ms >= $1",
+      {since_ms});
+  return {r.at(0).i64(0), r.at(0).i64(1), r.at(0).i64(2)};
+}
+
 std::unique_ptr<Store> open_store(const std::string& db, const std::string& data_dir,
                                   int connections) {
   if (db.rfind("postgresql://", 0) == 0 || db.rfind("postgres://", 0) == 0)

@@ -26,3 +26,9 @@ add_executable(server_sqlite_test sqlite_test.cpp)
 target_link_libraries(server_sqlite_test PRIVATE glgrade_server_testing GTest::gtest_main)
 add_test(NAME server_sqlite COMMAND server_sqlite_test)
 set_tests_properties(server_sqlite PROPERTIES LABELS server TIMEOUT 300)
+
+# How soon pages ask again about a submission (pure functions of the queue's pace).
+add_executable(server_queue_pace_test queue_pace_test.cpp)
+target_link_libraries(server_queue_pace_test PRIVATE glgrade_server GTest::gtest_main)
+add_test(NAME server_queue_pace COMMAND server_queue_pace_test)
+set_tests_properties(server_queue_pace PROPERTIES LABELS server TIMEOUT 60)

@@ -52,9 +52,13 @@ TEST_P(ApiTest, AStudentSubmitsAndReadsTheGradeFramesAndFeedback) {
   std::set<std::string> stages;
   const json done = ana.wait_for(id, [&](const json& s) {
     stages.insert(s["stage"].get<std::string>());
+    // Each answer before the end says when to ask again: soon while it runs.
+    if (s["status"] == "running") EXPECT_EQ(s.value("poll_after_ms", 0), 500) << s.dump();
     return s["status"] == "graded" || s["status"] == "failed";
   });
   ASSERT_EQ(done["status"], "graded") << done.dump();
+  EXPECT_FALSE(done.contains("poll_after_ms")) << "nothing more to ask about";
+  EXPECT_FALSE(done.contains("queue"));
   EXPECT_EQ(done["score"], 10);
   EXPECT_EQ(done["verdict"], "ok");
   EXPECT_EQ(done["attempts"], 1);
@@ -374,6 +378,25 @@ TEST_P(ApiTest, ADeadlineMarksLateSubmissionsWithoutRefusingThem) {
   EXPECT_EQ(json::parse(t->body)["late"], false);
   EXPECT_EQ(assignment_in(ana.get_json("/api/v1/assignments"), "lab02/app1")["deadline_at"],
             "2998-12-31T22:00:00Z");
+}
+
+TEST_P(ApiTest, AWaitingSubmissionSaysHowManyWaitBeforeItAndWhenToAskAgain) {
+  auto svc = start(0);  // nothing is graded: the queue only grows
+  std::vector<Http> students;
+  std::vector<int64_t> ids;
+  for (const char* name : {"ana", "bea", "cleo"}) {
+    students.push_back(svc->user(name));
+    ids.push_back(submitted(students.back().submit({{"patrat.c", read_source(kReference)}})));
+  }
+  auto r = students[2].get("/api/v1/submissions/" + std::to_string(ids[2]));
+  ASSERT_EQ(r->status, 200) << r->body;
+  const json last = json::parse(r->body);
+  EXPECT_EQ(last["queue"]["ahead"], 2) << last.dump();
+  EXPECT_TRUE(last["queue"]["eta_s"].is_null()) << "no job has finished: no pace to tell by";
+  EXPECT_EQ(last["poll_after_ms"], 2000);
+  EXPECT_EQ(r->get_header_value("X-Poll-Interval"), "2");
+  const json first = students[0].get_json("/api/v1/submissions/" + std::to_string(ids[0]));
+  EXPECT_EQ(first["queue"]["ahead"], 0);
 }
 
 TEST_P(ApiTest, AnIdenticalResubmissionReusesTheGrade) {

@@ -200,6 +200,33 @@ TEST_P(QueueTest, AnIdenticalResubmissionFindsTheEarlierGrade) {
   EXPECT_EQ(store_->output(b, "evidence/x.png").value_or(""), "PNG") << "outputs shared with " << a;
 }
 
+TEST_P(QueueTest, AWaitingJobCountsTheWaitingJobsBeforeItAndNoOthers) {
+  const int64_t a = submit(), b = submit(), c = submit();
+  EXPECT_EQ(store_->jobs_ahead(a).value_or(-1), 0);
+  EXPECT_EQ(store_->jobs_ahead(c).value_or(-1), 2);
+  ASSERT_TRUE(store_->claim("w1", 60000, 3));  // a runs: it is no longer ahead of anyone
+  EXPECT_FALSE(store_->jobs_ahead(a));
+  EXPECT_EQ(store_->jobs_ahead(b).value_or(-1), 0);
+  EXPECT_EQ(store_->jobs_ahead(c).value_or(-1), 1);
+}
+
+TEST_P(QueueTest, FinishedJobsAreCountedFromTheTimeAsked) {
+  const int64_t before = server::now_ms();
+  submit();
+  submit();
+  for (int i = 0; i < 2; ++i) {
+    const auto j = store_->claim("w1", 60000, 3);
+    ASSERT_TRUE(j);
+    ASSERT_TRUE(store_->complete(*j, grade(5)));
+  }
+  submit();  // waiting, not finished
+  const auto f = store_->finished_since(before);
+  EXPECT_EQ(f.count, 2);
+  EXPECT_GE(f.first_ms, before);
+  EXPECT_GE(f.last_ms, f.first_ms);
+  EXPECT_EQ(store_->finished_since(f.last_ms + 1).count, 0);
+}
+
 TEST_P(QueueTest, TokensExpireAndAreRevoked) {
   store_->add_token("h1", user_, server::now_ms() + 60000);
   store_->add_token("h2", user_, server::now_ms() - 1);

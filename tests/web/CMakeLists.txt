@@ -22,6 +22,7 @@ set(web_tests
   "Web.BadInputIsRefusedInWords"                input.test.mjs
   "Web.InstructorTableRegradeExportsRubric"     instructor.test.mjs
   "Web.KeyboardOnlyAndEveryTextInBothLanguages" conventions.test.mjs
+  "Web.AWaitingSubmissionShowsItsPlaceInTheQueue" queue.test.mjs
 )
 list(LENGTH web_tests n)
 math(EXPR last "${n} - 1")

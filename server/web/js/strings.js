@@ -73,6 +73,8 @@ export const S = {
   'up.after_deadline': ['Termenul a trecut: trimiterea este primită, dar marcată ca întârziată.',
     'The deadline has passed: a submission is taken, but marked late.'],
   'unit.bytes': ['{n} octeți', '{n} bytes'],
+  'unit.seconds': ['{n} s', '{n} s'],
+  'unit.minutes': ['{n} min', '{n} min'],
   'unit.kib': ['{n} KiB', '{n} KiB'],
   'unit.mib': ['{n} MiB', '{n} MiB'],
 
@@ -95,6 +97,8 @@ export const S = {
   'sub.download_named': ['Descarcă {name}', 'Download {name}'],
   'sub.progress': ['Evaluarea', 'Grading'],
   'sub.stage_is': ['Acum: {stage}', 'Now: {stage}'],
+  'sub.queue_ahead': ['Trimiteri care așteaptă înaintea acesteia: {n}.', 'Submissions waiting before this one: {n}.'],
+  'sub.queue_eta': ['Rezultatul ar trebui să vină în aproximativ {t}.', 'The result should come in about {t}.'],
   'sub.done': ['Evaluarea s-a încheiat: {score}.', 'Grading is done: {score}.'],
   'sub.failed': ['Trimiterea nu a putut fi evaluată din vina evaluatorului, nu a dumneavoastră. Profesorul a fost anunțat; o puteți retrimite.',
     'The submission could not be graded through the grader\'s fault, not yours. Your instructor can see it; you may submit again.'],

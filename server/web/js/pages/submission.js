@@ -31,7 +31,20 @@ function progress(s) {
         'data-stage': st }, t(`stage.${st}`));
     }), failed ? h('li', { class: 'failed', 'aria-current': 'step', 'data-stage': 'failed' }, t('stage.failed')) : null),
     h('p', { role: 'status', class: 'stage-now' }, t('sub.stage_is', { stage: t(`stage.${s.stage}`) })),
+    s.status === 'queued' && s.queue ? queuePlace(s.queue) : null,
     failed ? message('error', h('p', {}, t('sub.failed')), s.error ? h('p', { class: 'mono' }, s.error) : null) : null);
+}
+
+// Where a waiting submission stands (the server counts; the estimate is the last minute's pace).
+function queuePlace(q) {
+  const parts = [];
+  if (q.ahead !== null && q.ahead !== undefined) parts.push(t('sub.queue_ahead', { n: num(q.ahead, 0) }));
+  if (q.eta_s !== null && q.eta_s !== undefined) {
+    const d = q.eta_s < 90 ? t('unit.seconds', { n: num(Math.max(1, q.eta_s), 0) })
+      : t('unit.minutes', { n: num(Math.round(q.eta_s / 60), 0) });
+    parts.push(t('sub.queue_eta', { t: d }));
+  }
+  return parts.length ? h('p', { class: 'queue-place' }, parts.join(' ')) : null;
 }
 
 // Reference, submission and difference side by side, and one picture that flips between the
@@ -291,13 +304,13 @@ export async function submissionPage(ctx) {
     polling = true;
     try {
       while (!signal.aborted && !FINAL.has(s.status)) {
-        // Often enough to show each stage of a grading that takes a few seconds; a submission
-        // still queued (at a deadline, for minutes) is asked about less often: at 1000 waiting
-        // hand-ins, polls twice a second each would take a core of a 2-core server.
-        await sleep(s.status === 'queued' ? 2000 : 500, signal);
+        // As soon as the server says to look again (docs/api.md): often while it runs, to show
+        // each stage; while it waits in a long queue, seldom (a fifth of the expected wait).
+        await sleep(s.poll_after_ms || (s.status === 'queued' ? 2000 : 500), signal);
         if (signal.aborted) return;
         const next = await call(paths.submission(id), { signal });
-        const changed = next.stage !== s.stage || next.status !== s.status;
+        const changed = next.stage !== s.stage || next.status !== s.status ||
+          JSON.stringify(next.queue) !== JSON.stringify(s.queue);
         s = next;
         if (changed) showProgress();
       }
