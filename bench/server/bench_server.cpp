@@ -239,8 +239,12 @@ int main(int argc, char** argv) {
   app.add_option("--seed", o.shape.seed)->capture_default_str();
   app.add_option("--posters", o.burst.posters, "concurrent POSTs")->capture_default_str();
   app.add_option("--pollers", o.burst.pollers, "polling threads")->capture_default_str();
-  app.add_option("--poll-ms", o.burst.poll_every_ms, "each submission's status this often")
+  app.add_option("--poll-ms", o.burst.poll_every_ms,
+                 "each submission's status this often when its last answer has no poll_after_ms")
       ->capture_default_str();
+  bool fixed_poll = false;
+  app.add_flag("--fixed-poll", fixed_poll,
+               "ignore the answers' poll_after_ms: every status once a --poll-ms");
   app.add_option("--timeout", o.burst.timeout_s, "seconds to wait for all grades")
       ->capture_default_str();
   app.add_option("--cache", o.cache, "reference renders kept between runs");
@@ -252,6 +256,7 @@ int main(int argc, char** argv) {
   app.add_option("--server-arg", o.serve_args, "an option for glgrade serve/worker (repeatable)")
       ->allow_extra_args(false);
   CLI11_PARSE(app, argc, argv);
+  o.burst.follow_poll_hint = !fixed_poll;
   if (o.db == "sqlite" && o.worker_procs > 0) {
     std::fprintf(stderr, "--worker-procs needs --db postgresql\n");
     return 2;
@@ -337,6 +342,11 @@ int main(int argc, char** argv) {
                 o.worker_procs ? " (glgrade worker)" : " (in serve)");
     std::printf("  load average: before %s, after %s; %u cores online\n", load_before.c_str(),
                 load_after.c_str(), std::thread::hardware_concurrency());
+    std::printf("  polled %s\n", o.burst.follow_poll_hint
+                                      ? "when each answer's poll_after_ms said (as the page)"
+                                      : ("every " + std::to_string(o.burst.poll_every_ms) +
+                                         " ms, hints ignored")
+                                            .c_str());
     std::printf("  all posted after %.2f s; all graded after %.1f s%s; %.2f submissions/s\n",
                 r.posted_all_s, r.done_all_s, r.timed_out ? " (TIMED OUT)" : "",
                 o.shape.n / r.done_all_s);

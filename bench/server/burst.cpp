@@ -71,7 +71,8 @@ BurstResult run_burst(const BurstOptions& o, const std::vector<Submission>& subs
     --posting;
   };
 
-  // Poller q looks after submissions q, q + pollers, ...: each at most once a poll_every_ms.
+  // Poller q looks after submissions q, q + pollers, ...: each at most once a poll_every_ms,
+  // or when the last answer's poll_after_ms says.
   auto poller = [&](int q) {
     test::Http http(o.port);
     std::vector<double> lat;
@@ -98,6 +99,9 @@ BurstResult run_burst(const BurstOptions& o, const std::vector<Submission>& subs
         if (!res || res->status != 200) continue;
         const json st = json::parse(res->body);
         const std::string status = st.value("status", "");
+        // As the result page does: the next look when the server says (docs/api.md).
+        if (o.follow_poll_hint && st.contains("poll_after_ms"))
+          due[i] = since(t0) + st["poll_after_ms"].get<double>() / 1000.0;
         if (!finished(status)) continue;
         std::lock_guard<std::mutex> lock(mu);
         Outcome& out = r.outcomes[i];

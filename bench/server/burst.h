@@ -1,6 +1,7 @@
 // The burst itself: poster threads hand in every submission as fast as the API takes them, each
 // as its own student; poller threads meanwhile ask for each accepted submission's status about
-// once a `poll_ms` (as the pages do) until it is graded or failed. Every request's latency is
+// when the last answer's poll_after_ms says (as the pages do; else once a `poll_ms`) until it is
+// graded or failed. Every request's latency is
 // kept for the percentiles.
 #pragma once
 
@@ -39,7 +40,8 @@ struct BurstOptions {
   int port = 0;
   int posters = 8;
   int pollers = 4;
-  int poll_every_ms = 1000;
+  int poll_every_ms = 1000;     // when an answer says nothing (or follow_poll_hint is off)
+  bool follow_poll_hint = true;  // wait an answer's poll_after_ms, as the result page does
   double timeout_s = 1800;
 };
 
