@@ -1,7 +1,10 @@
 // fork/exec of one step, its output pipes, the wall clock and the accounting.
 #include <fcntl.h>
 #include <poll.h>
+#include <pthread.h>
 #include <signal.h>
+#include <sched.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -47,7 +50,8 @@ struct ChildArgs {
   _exit(127);
 }
 
-// Async-signal-safe only: the host may be multithreaded.
+// Async-signal-safe only, and writing no memory but its own stack: it runs in the host's
+// memory (spawn(), below) while the thread that made it waits.
 [[noreturn]] void child_main(const ChildArgs& a) {
   int err_fd = a.error_fd;
   ::setpgid(0, 0);
@@ -76,18 +80,22 @@ struct ChildArgs {
   err_fd = max_dst + 1;
   ::syscall(SYS_close_range, max_dst + 2, ~0u, 0);
 
-  sigset_t all;
-  sigemptyset(&all);
-  ::sigprocmask(SIG_SETMASK, &all, nullptr);
+  // Every signal arrives blocked (spawn()): the host's handlers, which would run here on the
+  // host's memory, are replaced before any signal can be taken.
   struct sigaction dfl {};
   dfl.sa_handler = SIG_DFL;
   for (int s = 1; s < NSIG; ++s) ::sigaction(s, &dfl, nullptr);
+  sigset_t none;
+  sigemptyset(&none);
+  ::sigprocmask(SIG_SETMASK, &none, nullptr);
 
   if (int e = apply_rlimits(*a.rlimits)) child_fail(err_fd, 4, e);
   if (a.switch_uid) {
-    if (::setgroups(0, nullptr) != 0) child_fail(err_fd, 5, errno);
-    if (::setresgid(a.gid, a.gid, a.gid) != 0) child_fail(err_fd, 5, errno);
-    if (::setresuid(a.uid, a.uid, a.uid) != 0) child_fail(err_fd, 5, errno);
+    // The system calls themselves: glibc's wrappers would ask every thread of the host to
+    // change too (its list of them is in the memory this child shares), and wait for them.
+    if (::syscall(SYS_setgroups, 0, nullptr) != 0) child_fail(err_fd, 5, errno);
+    if (::syscall(SYS_setresgid, a.gid, a.gid, a.gid) != 0) child_fail(err_fd, 5, errno);
+    if (::syscall(SYS_setresuid, a.uid, a.uid, a.uid) != 0) child_fail(err_fd, 5, errno);
     if (int e = drop_all_capabilities()) child_fail(err_fd, 5, e);
   }
   if (::prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) child_fail(err_fd, 6, errno);
@@ -97,6 +105,30 @@ struct ChildArgs {
   if (a.chdir && ::chdir(a.chdir) != 0) child_fail(err_fd, 8, errno);
   ::execve(a.path, a.argv, a.envp);
   child_fail(err_fd, 7, errno);
+}
+
+int child_entry(void* args) { child_main(*static_cast<const ChildArgs*>(args)); }
+
+// The child as posix_spawn makes it: in the host's memory (CLONE_VM) on a stack of its own, the
+// calling thread stopped until it has exec'd or failed (CLONE_VFORK). fork() of the service, a
+// process of ~150 MiB and 70 threads, copied its page tables for every step and then made each
+// thread's next write to any page a copy-on-write fault: a status poll after a launch spent
+// 10-30 ms of CPU in them on this VM. Returns the pid, or -1 with errno.
+pid_t spawn(const ChildArgs& a) {
+  constexpr size_t kStack = 256 << 10;
+  void* stack = ::mmap(nullptr, kStack, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+  if (stack == MAP_FAILED) return -1;
+  sigset_t all, old;
+  sigfillset(&all);
+  ::pthread_sigmask(SIG_SETMASK, &all, &old);
+  const pid_t pid = ::clone(child_entry, static_cast<char*>(stack) + kStack,
+                            CLONE_VM | CLONE_VFORK | SIGCHLD, const_cast<ChildArgs*>(&a));
+  const int err = errno;
+  ::pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  ::munmap(stack, kStack);  // the child no longer runs on it: it has exec'd or exited
+  errno = err;
+  return pid;
 }
 
 const char* stage_name(int stage) {
@@ -231,13 +263,12 @@ class ProcessImpl final : public Process {
                 err[1],
                 prep_.chdir.empty() ? nullptr : prep_.chdir.c_str()};
     start_ = Clock::now();
-    pid_ = ::fork();
-    if (pid_ == 0) child_main(a);
+    pid_ = spawn(a);
     ::close(err[1]);
     for (int fd : child_ends) ::close(fd);
     if (pid_ < 0) {
       ::close(err[0]);
-      prep_.setup_error = std::string("fork: ") + std::strerror(errno);
+      prep_.setup_error = std::string("clone: ") + std::strerror(errno);
       return;
     }
     pidfd_ = pidfd_open(pid_);

@@ -2,6 +2,7 @@
 // the box: descriptors, environment, stdin, caps, the wall clock, accounting.
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -232,6 +234,32 @@ TEST(Launcher, WhatADeadHostLeftInItsGroupIsKilledByTheNextLaunch) {
   ASSERT_EQ(reaped, left[0].second) << "the left-behind process still runs";
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   EXPECT_TRUE(theirs_alive) << "a group of another pid namespace's host was emptied";
+}
+
+// A step is started without copying the host's memory (as fork() would): after a fork every page
+// of a busy service became copy-on-write, and each thread's next write to any of them faulted.
+TEST(Launcher, StartingAStepLeavesTheHostsMemoryAsItWas) {
+  constexpr size_t kBytes = 64 << 20;  // 16384 pages
+  std::vector<char> touched(kBytes, 1);
+  auto minor_faults = [] {
+    rusage ru{};
+    ::getrusage(RUSAGE_SELF, &ru);
+    return ru.ru_minflt;
+  };
+  // The sandbox's probe, once per process, is a fork of its own: its copy-on-write marks are
+  // cleared by writing each page once before the measure.
+  ASSERT_EQ(check_available(), "");
+  for (size_t i = 0; i < kBytes; i += 4096) touched[i] = 3;
+  for (const Policy& p : {kUnsafe, kBox}) {
+    std::unique_ptr<Process> step = start(shell("sleep 0.3"), p);
+    const long before = minor_faults();
+    for (size_t i = 0; i < kBytes; i += 4096) touched[i] = 2;  // written while the step lives
+    const long faults = minor_faults() - before;
+    EXPECT_EQ(step->wait().verdict, Verdict::ok);
+    EXPECT_LT(faults, 1000) << (p.isolation == Isolation::sandboxed ? "box: " : "unsafe: ")
+                            << "writing 16384 pages of the host took " << faults
+                            << " page faults while a step ran";
+  }
 }
 
 TEST(Launcher, BadSpecsAreInternalErrorsNotTheProgramsFault) {
