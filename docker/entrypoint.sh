@@ -18,7 +18,14 @@ warn() { echo "glgrade-entrypoint: WARNING: $*" >&2; }
 if [ "$(stat -fc %T /sys/fs/cgroup)" = cgroup2fs ]; then
   groups=/sys/fs/cgroup
 else
-  groups="/sys/fs/cgroup/memory /sys/fs/cgroup/pids /sys/fs/cgroup/cpuacct"
+  # cpu carries the steps' CPU weight (sandbox::Limits::cpu_weight). Where cpu and cpuacct
+  # share one hierarchy ("cpu,cpuacct", both names links to it) it is given once.
+  groups=""
+  for c in memory pids cpuacct cpu; do
+    [ -e "/sys/fs/cgroup/$c" ] || { warn "/sys/fs/cgroup/$c is missing: no per-step cgroup there"; continue; }
+    g=$(readlink -f "/sys/fs/cgroup/$c")
+    case " $groups " in *" $g "*) ;; *) groups="$groups $g" ;; esac
+  done
 fi
 for g in $groups; do
   [ -d "$g" ] || { warn "$g is missing: no per-step cgroup there"; continue; }
