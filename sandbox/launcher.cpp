@@ -1,4 +1,4 @@
-// fork/exec of one step, its output pipes, the wall clock and the accounting.
+// Spawn and exec of one step, its output pipes, the wall clock and the accounting.
 #include <fcntl.h>
 #include <poll.h>
 #include <pthread.h>

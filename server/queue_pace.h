@@ -1,6 +1,7 @@
 // Where a queued submission stands and how soon its page should ask again. At a deadline a
-// thousand hand-ins wait for minutes; pages that each asked twice a second would take a core of
-// the server from grading (a poll costs ~0.7 ms of CPU on a busy 2-core machine). The answer
+// thousand hand-ins wait for minutes; pages asking about each every second or two make most of
+// the server's requests for nothing (1000 submissions: 138 932 polls at one a second, 19 939
+// following this hint, and the burst graded 10% sooner on a 2-core machine). The answer
 // about a waiting submission says how many wait before it, about how long that is at the pace
 // of the last minute, and when to ask next (`poll_after_ms`, as GitHub's X-Poll-Interval): a
 // fifth of the expected wait, between 2 and 15 s, so that the student learns of the grade at

@@ -1,8 +1,7 @@
 // The burst itself: poster threads hand in every submission as fast as the API takes them, each
 // as its own student; poller threads meanwhile ask for each accepted submission's status about
 // when the last answer's poll_after_ms says (as the pages do; else once a `poll_ms`) until it is
-// graded or failed. Every request's latency is
-// kept for the percentiles.
+// graded or failed. Every request's latency is kept for the percentiles.
 #pragma once
 
 #include <cstdint>

@@ -19,10 +19,8 @@ before(async () => {
   const admin = await Api.admin(srv.url);
   const ana = await admin.user('ana.pop', 'Ana Pop');
   bea = await admin.user('bea.pop', 'Bea Pop');
-  for (const who of [ana, ana]) {
-    const api = await new Api(srv.url).login(who.username, who.password);
-    await api.submit('lab02/app1', [{ name: 'patrat.c', content: reference + `// ${Math.random()}\n` }]);
-  }
+  const anaApi = await new Api(srv.url).login(ana.username, ana.password);
+  for (const n of [1, 2]) await anaApi.submit('lab02/app1', [{ name: 'patrat.c', content: `${reference}// ${n}\n` }]);
   const beaApi = await new Api(srv.url).login(bea.username, bea.password);
   beaSubmission = await beaApi.submit('lab02/app1', [{ name: 'patrat.c', content: reference }]);
   chromium = await launch();
