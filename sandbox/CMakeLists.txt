@@ -12,6 +12,7 @@ add_library(glgrade_sandbox STATIC
   rlimits.cpp
   safe_read.cpp
   seccomp.cpp
+  shader_cache.cpp
   upload.cpp
   verdict.cpp
 )

@@ -11,6 +11,7 @@
 #include "sandbox/namespaces.h"
 #include "sandbox/privilege.h"
 #include "sandbox/seccomp.h"
+#include "sandbox/shader_cache.h"
 
 namespace glgrade::sandbox {
 
@@ -18,7 +19,8 @@ uid_t slot_uid(int slot) {
   return kSlotUidBase + static_cast<uid_t>(slot);
 }
 
-std::vector<std::string> box_environment(const std::vector<std::string>& env) {
+std::vector<std::string> box_environment(const std::vector<std::string>& env,
+                                         const ShaderCache& shader_cache) {
   std::vector<std::string> out;
   auto has = [&](const char* key) {
     std::string k = std::string(key) + "=";
@@ -26,11 +28,13 @@ std::vector<std::string> box_environment(const std::vector<std::string>& env) {
                        [&](const std::string& e) { return e.rfind(k, 0) == 0; });
   };
   for (const std::string& e : env) {
-    if (e.rfind("MESA_SHADER_CACHE_DISABLE=", 0) == 0) continue;
+    if (e.rfind("MESA_SHADER_CACHE_", 0) == 0 || e.rfind("MESA_DISK_CACHE_", 0) == 0 ||
+        e.rfind("MESA_GLSL_CACHE_", 0) == 0)
+      continue;
     out.push_back(e);
   }
-  // A shader cache would be written to HOME and shared between runs: off, always.
-  out.emplace_back("MESA_SHADER_CACHE_DISABLE=true");
+  // Left to Mesa, a shader cache would be written to HOME: only the one the Spec names.
+  for (std::string& e : shader_cache_environment(shader_cache)) out.push_back(std::move(e));
   if (!has("HOME")) out.emplace_back(std::string("HOME=") + kBoxHome);
   if (!has("TMPDIR")) out.emplace_back(std::string("TMPDIR=") + kBoxTmp);
   if (!has("PATH")) out.emplace_back("PATH=/usr/bin:/bin");
@@ -98,7 +102,8 @@ Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   }
   p.extra_fds.emplace_back(fd, seccomp_target);
   p.exec_path = kBwrap;
-  p.env = box_environment(spec.env);
+  p.env = box_environment(spec.env, spec.shader_cache);
+  p.umask = shader_cache_umask(spec.shader_cache);
   p.switch_uid = true;
   p.uid = slot_uid(policy.slot);
   p.gid = static_cast<gid_t>(p.uid);

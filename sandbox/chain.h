@@ -19,8 +19,11 @@ inline constexpr int kMaxSlots = 1000;
 uid_t slot_uid(int slot);
 
 // The environment of a sandboxed step: Spec::env plus the box's defaults for what it leaves out
-// (HOME, TMPDIR, PATH, LP_NUM_THREADS, MALLOC_ARENA_MAX); MESA_SHADER_CACHE_DISABLE is forced.
-std::vector<std::string> box_environment(const std::vector<std::string>& env);
+// (HOME, TMPDIR, PATH, LP_NUM_THREADS, MALLOC_ARENA_MAX). Mesa's shader cache is the one
+// `shader_cache` says (shader_cache.h): every MESA_SHADER_CACHE_* and MESA_DISK_CACHE_* of `env`
+// is dropped, so that a step cannot point Mesa at a cache the sandbox did not give it.
+std::vector<std::string> box_environment(const std::vector<std::string>& env,
+                                         const ShaderCache& shader_cache = {});
 
 // The full bwrap command line for a step (argv[0] is bwrap). seccomp_fd is the descriptor
 // number the program will be found at in bwrap.

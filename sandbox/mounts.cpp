@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include "sandbox/shader_cache.h"
+
 namespace glgrade::sandbox {
 
 bool valid_box_path(const std::string& p) {
@@ -40,6 +42,7 @@ std::string append_mount_args(const Spec& spec, std::vector<std::string>* a) {
     }
     a->insert(a->end(), {b.writable ? "--bind" : "--ro-bind", b.host_path, b.box_path});
   }
+  if (std::string err = append_shader_cache_args(spec.shader_cache, a); !err.empty()) return err;
   add({"--remount-ro", "/"});
   return {};
 }

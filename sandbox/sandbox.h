@@ -46,6 +46,21 @@ struct Bind {
   bool writable = false;
 };
 
+// llvmpipe's compiled shaders, kept between boxes (sandbox/shader_cache.h, docs/sandbox.md).
+// Mesa stores the machine code of each shader variant in a single-file database (Fossilize's
+// format: append-only, every entry checksummed); a run that finds its variants there skips LLVM.
+//   off    nothing is kept or shared (MESA_SHADER_CACHE_DISABLE), the default;
+//   read   the database in host_dir is bound read-only and consulted; what the run compiles
+//          beyond it stays in the box's tmpfs and goes with it;
+//   write  host_dir is bound writable and the run adds to it. Whatever a run writes there, later
+//          runs execute: only for programs they may trust (the installation's references).
+struct ShaderCache {
+  enum class Mode { off, read, write };
+  Mode mode = Mode::off;
+  std::string host_dir;
+  bool operator==(const ShaderCache& o) const { return mode == o.mode && host_dir == o.host_dir; }
+};
+
 // An output pipe from the child: child_fd inside, collected up to cap_bytes on the host.
 struct Channel {
   int child_fd = 1;
@@ -61,6 +76,7 @@ struct Spec {
   Limits limits;
   std::vector<Channel> outputs = {{1, 1 << 20}, {2, 1 << 20}};
   bool stdin_pipe = false;        // if true, Process::stdin_fd() is the write end of fd 0
+  ShaderCache shader_cache;       // sandboxed steps only: an unsandboxed one keeps none
 };
 
 struct Output {

@@ -23,6 +23,12 @@ Catalog::Catalog(Store& store, std::string rubrics_dir, std::string data_dir)
   }
 }
 
+bool Catalog::is_builtin(const grade::Rubric& r) const {
+  for (const RubricPtr& b : builtin_)
+    if (b->id == r.id && b->version == r.version) return true;
+  return false;
+}
+
 void Catalog::install_builtin(const std::string& course) {
   for (const RubricPtr& r : builtin_) {
     const auto a = store_.assignment(course, r->id);

@@ -22,6 +22,9 @@ class Catalog {
 
   // Every built-in rubric, loaded at construction (throws grade::RubricError on a bad one).
   const std::vector<RubricPtr>& builtin() const { return builtin_; }
+  // One of the installation's own rubrics (the same id and version as a built-in one): its
+  // reference is trusted as the installation is (it may write the shader cache).
+  bool is_builtin(const grade::Rubric& r) const;
   // Adds every built-in assignment to `course` (or moves it to the rubric's current version),
   // leaving uploaded replacements alone.
   void install_builtin(const std::string& course);

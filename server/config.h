@@ -21,6 +21,9 @@ struct Config {
   int workers = 2;          // grading threads in this process, each with a warm runner
   int slot_base = 0;        // first sandbox slot of this process (several on one machine)
   bool no_sandbox = false;  // only for a developer's own programs
+  // Keep llvmpipe's compiled shaders in cache()/shaders, written by the built-in rubrics'
+  // references and read by every run (sandbox::ShaderCache).
+  bool no_shader_cache = false;
   int lease_seconds = 60;   // a job's lease; renewed every third of it while grading
   int max_attempts = 3;     // a job whose worker dies this many times fails
   int http_threads = 64;

@@ -41,6 +41,9 @@ void add_common(CLI::App& app, Config& c, std::string& listen) {
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
   app.add_flag("--no-sandbox", c.no_sandbox, "grade without isolation (only your own programs)");
+  app.add_flag("--no-shader-cache", c.no_shader_cache,
+               "compile every run's shaders afresh (docs/sandbox.md, \"The shader cache\")")
+      ->envname("GLGRADE_NO_SHADER_CACHE");
   app.add_flag("--quiet", c.quiet, "no start-up banner");
   (void)listen;
 }

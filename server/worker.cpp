@@ -11,6 +11,7 @@
 #include "harness/grade/pipeline.h"
 #include "harness/grade/references.h"
 #include "run/pool.h"
+#include "run/shader_db.h"
 #include "sandbox/upload.h"
 
 namespace glgrade::server {
@@ -45,6 +46,13 @@ std::string hostname() {
 Workers::Workers(const Config& config, Store& store, Catalog& catalog, Metrics& metrics)
     : config_(config), store_(store), catalog_(catalog), metrics_(metrics) {
   id_ = hostname() + ":" + std::to_string(::getpid()) + ":" + auth::new_token().substr(0, 6);
+  if (!config_.no_shader_cache && !config_.no_sandbox && config_.workers > 0) {
+    std::string why;
+    shader_db_ = run::shader_db_folder(config_.cache(), &why);
+    if (shader_db_.empty())
+      std::fprintf(stderr, "glgrade: no shader cache (%s): every run compiles its shaders\n",
+                   why.c_str());
+  }
 }
 
 Workers::~Workers() {
@@ -101,7 +109,9 @@ void Workers::loop(int index) {
   run::StepLimits limits;
   std::unique_ptr<run::RunnerPool> pool;
   try {
-    pool = std::make_unique<run::RunnerPool>(run::Install::from_build(), policy, limits.run, 1);
+    pool = std::make_unique<run::RunnerPool>(
+        run::Install::from_build(), policy, limits.run, 1,
+        sandbox::ShaderCache{sandbox::ShaderCache::Mode::read, shader_db_});
     pool->refill();  // from this thread, which the runners' boxes die with
     metrics_.pool_warm += static_cast<int>(pool->waiting());
   } catch (const std::exception& e) {
@@ -217,6 +227,8 @@ void Workers::grade_job(int index, const Job& job, void* pool_ptr) {
     if (config_.no_sandbox) env.policy.isolation = sandbox::Isolation::unsafe_none;
     env.pool = pool;
     env.cache_dir = config_.cache();
+    env.shader_db = shader_db_;
+    env.references_write_shaders = catalog_.is_builtin(*rubric);
     const std::string out = work + "/out";
     const grade::Graded g = grade::grade_submission(*rubric, paths, out, grade::Lang::ro, env,
                                                     [&](const std::string& stage) {

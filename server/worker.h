@@ -42,6 +42,7 @@ class Workers {
   Catalog& catalog_;
   Metrics& metrics_;
   std::string id_;  // host:pid, the prefix of each worker's lease name
+  std::string shader_db_;  // run::shader_db_folder of the cache, "" for none
   std::vector<std::thread> threads_;
   std::mutex mu_;
   std::condition_variable cv_;

@@ -98,6 +98,12 @@ ScenarioRun load_run(const std::string& dir, json run_json) {
   return s;
 }
 
+sandbox::ShaderCache shader_cache_for(const Environment& env, bool reference) {
+  if (env.shader_db.empty()) return {};
+  using M = sandbox::ShaderCache::Mode;
+  return {reference && env.references_write_shaders ? M::write : M::read, env.shader_db};
+}
+
 Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
                    const std::string& out_dir, const Environment& env) {
   Runs runs;
@@ -118,6 +124,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.limits = env.limits;
     o.pool = env.pool;
     o.install = env.install;
+    o.shader_cache = shader_cache_for(env, false);
     json j = env.run_program(o);  // run::InputError passes through: bad input
     {
       std::ofstream out(o.out_dir + "/run.json");

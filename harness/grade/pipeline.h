@@ -33,7 +33,15 @@ struct Environment {
   run::RunnerPool* pool = nullptr;
   RunFunction run_program = [](const run::Options& o) { return run::run(o); };
   std::string cache_dir;  // reference renders (references.h); "" = default_cache_dir()
+  // llvmpipe's compiled shaders kept between runs (run::shader_db_folder), "" for none: every
+  // run reads them, and the reference runs add to them when references_write_shaders. Only for
+  // the installation's own rubrics: whatever a reference writes there, every later run executes.
+  std::string shader_db;
+  bool references_write_shaders = false;
 };
+
+// The shader cache of a run of the submission, or of the reference, in `env`.
+sandbox::ShaderCache shader_cache_for(const Environment& env, bool reference);
 
 // What the grade went through, for a progress display: "running", "comparing", "graded".
 using Progress = std::function<void(const std::string& stage)>;

@@ -58,6 +58,8 @@ std::string read_small(const std::string& path) {
   return ss.str();
 }
 
+constexpr const char* kShadersKept = "shaders-kept";  // the database the run wrote
+
 bool finished_well(const json& j) {
   return j.value("verdict", "") == "ok" && j.value("outcome", "") == "finished";
 }
@@ -73,8 +75,9 @@ json run_reference(const Rubric& r, const Scenario& s, const std::string& dir,
   o.out_dir = dir;
   o.policy = env.policy;
   o.limits = env.limits;
-  o.pool = env.pool;
+  o.pool = env.pool;  // taken only when its runners' shader cache is this run's (run.h)
   o.install = env.install;
+  o.shader_cache = shader_cache_for(env, true);
   json j;
   try {
     j = env.run_program(o);
@@ -91,7 +94,17 @@ json run_reference(const Rubric& r, const Scenario& s, const std::string& dir,
   std::ofstream out(dir + "/run.json");
   out << j.dump(1, ' ', false, json::error_handler_t::replace);
   if (!out) throw GraderFault("cannot write " + dir + "/run.json");
+  if (o.shader_cache.mode == sandbox::ShaderCache::Mode::write)
+    std::ofstream(dir + "/" + kShadersKept) << o.shader_cache.host_dir;
   return j;
+}
+
+// A render kept from before the shader database was written (or for another database) is made
+// again once, in a writing box, so that the students' runs find the reference's shaders.
+bool shaders_kept(const std::string& dir, const Environment& env) {
+  const sandbox::ShaderCache c = shader_cache_for(env, true);
+  return c.mode != sandbox::ShaderCache::Mode::write ||
+         read_small(dir + "/" + kShadersKept) == c.host_dir;
 }
 
 }  // namespace
@@ -147,7 +160,7 @@ Runs reference_runs(const Rubric& r, const Environment& env, bool fresh) {
   Runs runs;
   for (const Scenario& s : r.scenarios) {
     const std::string dir = cache + "/references/" + reference_key(r, s, build_id);
-    if (!fresh && fs::is_regular_file(dir + "/run.json", ec)) {
+    if (!fresh && fs::is_regular_file(dir + "/run.json", ec) && shaders_kept(dir, env)) {
       try {
         runs.scenarios.push_back(load_run(dir, json::parse(read_small(dir + "/run.json"))));
         continue;

@@ -15,8 +15,14 @@ WarmRunner::~WarmRunner() {
   }
 }
 
-RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size)
-    : install_(std::move(install)), policy_(policy), limits_(limits), size_(size) {}
+RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size,
+                       sandbox::ShaderCache shaders)
+    : install_(std::move(install)),
+      policy_(policy),
+      limits_(limits),
+      shaders_(shaders.mode == sandbox::ShaderCache::Mode::write ? sandbox::ShaderCache{}
+                                                                 : std::move(shaders)),
+      size_(size) {}
 
 RunnerPool::~RunnerPool() {
   {
@@ -56,7 +62,7 @@ std::unique_ptr<WarmRunner> RunnerPool::start_one() {
     next_slot_ = (next_slot_ + 1) % kSlots;
   }
   const View v = view_for(w->policy, w->work, install_);
-  sandbox::Spec spec = runner_spec(v, w->work, install_, w->policy, limits_);
+  sandbox::Spec spec = runner_spec(v, w->work, install_, w->policy, limits_, shaders_);
   spec.argv = {v.runtime + "/glgrade-runner", "--warm", "--include", v.include};
   spec.stdin_pipe = true;
   w->proc = sandbox::start(spec, w->policy);

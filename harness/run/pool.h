@@ -31,7 +31,9 @@ struct WarmRunner {
 class RunnerPool {
  public:
   // `policy.slot` is the first of the slots the pool's runners rotate through.
-  RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size);
+  // `shaders`: the shader cache of every runner it starts (never write: see sandbox::ShaderCache).
+  RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size,
+             sandbox::ShaderCache shaders = {});
   RunnerPool(const RunnerPool&) = delete;
   RunnerPool& operator=(const RunnerPool&) = delete;
 
@@ -48,6 +50,7 @@ class RunnerPool {
   void refill_async();
   size_t waiting();
   const sandbox::Policy& policy() const { return policy_; }
+  const sandbox::ShaderCache& shader_cache() const { return shaders_; }
 
   static constexpr int kSlots = 8;  // slots a pool rotates through (a run holds one)
 
@@ -57,6 +60,7 @@ class RunnerPool {
   const Install install_;
   const sandbox::Policy policy_;
   const sandbox::Limits limits_;
+  const sandbox::ShaderCache shaders_;
   const size_t size_;
   std::mutex mu_;
   std::deque<std::unique_ptr<WarmRunner>> ready_;

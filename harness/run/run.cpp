@@ -88,7 +88,7 @@ json finish(json j, const sandbox::Result& r, const Results& res, const Options&
 sandbox::Process* runner_for(WarmRunner* warm, std::unique_ptr<sandbox::Process>* started,
                              const Staged& st, const View& v, const Options& o) {
   if (warm) return warm->proc.get();
-  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
+  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run, o.shader_cache);
   spec.argv = {v.runtime + "/glgrade-runner"};
   spec.stdin_pipe = true;
   *started = sandbox::start(spec, o.policy);
@@ -177,7 +177,7 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
 
 json run_vrml(json j, const Staged& st, const View& v, const Options& o, double staging_ms,
               std::chrono::steady_clock::time_point t0) {
-  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run);
+  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run, o.shader_cache);
   spec.argv = {v.vrml, "--script", v.box + "/script.json", st.main_name};
   const auto tr = std::chrono::steady_clock::now();
   sandbox::Result r = sandbox::run(spec, o.policy);
@@ -225,7 +225,9 @@ json run(const Options& o) {
   const bool scene = std::any_of(o.files.begin(), o.files.end(),
                                  [](const std::string& f) { return build::extension(f) == "wrl"; });
   prepare_out_dir(o.out_dir);  // InputError
-  std::unique_ptr<WarmRunner> warm = o.pool && !scene ? o.pool->take() : nullptr;
+  // A pooled runner made its context, and so opened its shader cache, before it was taken.
+  const bool pooled = o.pool && !scene && o.pool->shader_cache() == o.shader_cache;
+  std::unique_ptr<WarmRunner> warm = pooled ? o.pool->take() : nullptr;
   Staged st = stage(o.files, o.install.include_dir, warm ? warm->work : "");  // InputError
   if (warm) warm->work.clear();  // the Staged owns the folder now
   const double staging_ms = ms_since(t0);

@@ -43,6 +43,9 @@ struct Options {
   // Runners started ahead of time (pool.h), or null: each run starts its own.
   RunnerPool* pool = nullptr;
   Install install = Install::from_build();
+  // llvmpipe's compiled shaders kept between runs (sandbox::ShaderCache; shader_db.h): off by
+  // default. A pooled runner is taken only when its own is the same.
+  sandbox::ShaderCache shader_cache;
 };
 
 // Bad input (a missing file, a forbidden name): nothing was run.

@@ -58,9 +58,11 @@ void send_line(sandbox::Process& to, const std::string& line) {
 }
 
 sandbox::Spec runner_spec(const View& v, const std::string& work, const Install& in,
-                          const sandbox::Policy& p, const sandbox::Limits& limits) {
+                          const sandbox::Policy& p, const sandbox::Limits& limits,
+                          const sandbox::ShaderCache& shaders) {
   sandbox::Spec spec = base_spec(v, work, in, Writes::nothing, p);
   spec.limits = limits;
+  spec.shader_cache = shaders;
   spec.cwd = v.box + "/src";
   spec.outputs = {{1, kProgramOutputCap}, {2, kProgramOutputCap}, {3, kResultsCap}};
   return spec;

@@ -27,9 +27,11 @@ enum class Writes { build_folder, nothing };
 sandbox::Spec base_spec(const View& v, const std::string& work, const Install& in, Writes w,
                         const sandbox::Policy& p);
 
-// The runner's (or VRML renderer's) step: cwd src/, stdout, stderr and the results channel.
+// The runner's (or VRML renderer's) step: cwd src/, stdout, stderr and the results channel;
+// llvmpipe's shader cache as `shaders` says (sandbox::ShaderCache).
 sandbox::Spec runner_spec(const View& v, const std::string& work, const Install& in,
-                          const sandbox::Policy& p, const sandbox::Limits& limits);
+                          const sandbox::Policy& p, const sandbox::Limits& limits,
+                          const sandbox::ShaderCache& shaders);
 
 // Writes `line` to the step's stdin and closes it (through the Process, which would otherwise
 // close the number again later: in a threaded host, another run's pipe by then). The runner may

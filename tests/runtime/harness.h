@@ -34,6 +34,7 @@ struct Program {
   bool sandboxed = false;
   build::Compiler compiler = build::Compiler::automatic;
   run::RunnerPool* pool = nullptr;
+  sandbox::ShaderCache shader_cache;
 };
 
 RunOut run(const Program& p);

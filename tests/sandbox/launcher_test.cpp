@@ -58,10 +58,17 @@ TEST(Launcher, EnvironmentIsExactlyTheSpecsWhenUnsafe) {
 }
 
 TEST(Launcher, BoxEnvironmentForcesTheShaderCacheOffAndFillsDefaults) {
-  auto env = box_environment({"MESA_SHADER_CACHE_DISABLE=false", "HOME=/work", "X=1"});
+  auto env = box_environment({"MESA_SHADER_CACHE_DISABLE=false", "MESA_SHADER_CACHE_DIR=/box",
+                              "MESA_DISK_CACHE_SINGLE_FILE=1",
+                              "MESA_DISK_CACHE_READ_ONLY_FOZ_DBS=../../x", "HOME=/work", "X=1"});
   auto has = [&](const std::string& e) { return std::count(env.begin(), env.end(), e) == 1; };
   EXPECT_TRUE(has("MESA_SHADER_CACHE_DISABLE=true"));
   EXPECT_FALSE(has("MESA_SHADER_CACHE_DISABLE=false"));
+  // A step cannot point Mesa at a cache of its own choosing.
+  for (const std::string& e : env) {
+    EXPECT_NE(e.rfind("MESA_SHADER_CACHE_DIR=", 0), 0u) << e;
+    EXPECT_NE(e.rfind("MESA_DISK_CACHE_", 0), 0u) << e;
+  }
   EXPECT_TRUE(has("HOME=/work"));
   EXPECT_TRUE(has("X=1"));
   EXPECT_TRUE(has("LP_NUM_THREADS=2"));

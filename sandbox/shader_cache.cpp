@@ -1,0 +1,79 @@
+#include "sandbox/shader_cache.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <filesystem>
+
+namespace glgrade::sandbox {
+namespace fs = std::filesystem;
+
+namespace {
+
+bool is_regular(const fs::path& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// Mesa names its folders after its build (hex); anything else is not its (and a ',' would split
+// the list).
+bool is_build_id(const std::string& s) {
+  return !s.empty() && s.size() <= 64 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); });
+}
+
+bool usable(const ShaderCache& c) {
+  if (c.mode == ShaderCache::Mode::off || c.host_dir.empty() || c.host_dir[0] != '/') return false;
+  struct stat st {};
+  return ::stat(c.host_dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+}  // namespace
+
+std::vector<std::string> shader_databases(const std::string& host_dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  const fs::path sf = fs::path(host_dir) / "mesa_shader_cache_sf";
+  for (auto it = fs::directory_iterator(sf, ec); !ec && it != fs::directory_iterator();
+       it.increment(ec)) {
+    const std::string id = it->path().filename().string();
+    if (!is_build_id(id)) continue;
+    const fs::path db = it->path() / "llvmpipe";
+    if (is_regular(db / "foz_cache.foz") && is_regular(db / "foz_cache_idx.foz"))
+      out.push_back("mesa_shader_cache_sf/" + id + "/llvmpipe/foz_cache");
+  }
+  std::sort(out.begin(), out.end());
+  if (out.size() > 7) out.resize(7);  // FOZ_MAX_DBS is 8, one of them Mesa's own
+  return out;
+}
+
+std::string append_shader_cache_args(const ShaderCache& c, std::vector<std::string>* a) {
+  if (c.mode == ShaderCache::Mode::off) return {};
+  if (!usable(c)) return "shader cache folder does not exist: " + c.host_dir;
+  if (c.mode == ShaderCache::Mode::read && shader_databases(c.host_dir).empty()) return {};
+  a->insert(a->end(), {c.mode == ShaderCache::Mode::write ? "--bind" : "--ro-bind", c.host_dir,
+                       kBoxShaderCache});
+  return {};
+}
+
+std::vector<std::string> shader_cache_environment(const ShaderCache& c) {
+  const std::vector<std::string> off = {"MESA_SHADER_CACHE_DISABLE=true"};
+  if (!usable(c)) return off;
+  if (c.mode == ShaderCache::Mode::write)
+    return {std::string("MESA_SHADER_CACHE_DIR=") + kBoxShaderCache, "MESA_DISK_CACHE_SINGLE_FILE=1"};
+  const std::vector<std::string> dbs = shader_databases(c.host_dir);
+  if (dbs.empty()) return off;
+  // Mesa opens each listed name relative to its own folder, kBoxShaderScratch +
+  // "/mesa_shader_cache_sf/<build id>/llvmpipe": five levels below the root.
+  std::string list;
+  for (const std::string& db : dbs)
+    list += (list.empty() ? "" : ",") + std::string("../../../../..") + kBoxShaderCache + "/" + db;
+  return {std::string("MESA_SHADER_CACHE_DIR=") + kBoxShaderScratch, "MESA_DISK_CACHE_SINGLE_FILE=1",
+          "MESA_DISK_CACHE_READ_ONLY_FOZ_DBS=" + list};
+}
+
+int shader_cache_umask(const ShaderCache& c) {
+  return c.mode == ShaderCache::Mode::write && usable(c) ? 0 : -1;
+}
+
+}  // namespace glgrade::sandbox
