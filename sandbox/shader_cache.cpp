@@ -60,7 +60,9 @@ std::vector<std::string> shader_cache_environment(const ShaderCache& c) {
   const std::vector<std::string> off = {"MESA_SHADER_CACHE_DISABLE=true"};
   if (!usable(c)) return off;
   if (c.mode == ShaderCache::Mode::write)
-    return {std::string("MESA_SHADER_CACHE_DIR=") + kBoxShaderCache, "MESA_DISK_CACHE_SINGLE_FILE=1"};
+    // GLGRADE_SHADER_CACHE_WRITE: the runner waits at its end for Mesa's writes (runner/main.cpp).
+    return {std::string("MESA_SHADER_CACHE_DIR=") + kBoxShaderCache, "MESA_DISK_CACHE_SINGLE_FILE=1",
+            "GLGRADE_SHADER_CACHE_WRITE=1"};
   const std::vector<std::string> dbs = shader_databases(c.host_dir);
   if (dbs.empty()) return off;
   // Mesa opens each listed name relative to its own folder, kBoxShaderScratch +
