@@ -87,7 +87,8 @@ json options_json(const run::Options& o) {
           {"script_given", o.script_given},
           {"out_dir", fs::absolute(o.out_dir).string()},
           {"isolation", isolation_name(o.policy.isolation)},
-          {"compiler", build::to_string(o.compiler)}};
+          {"compiler", build::to_string(o.compiler)},
+          {"run_cpu_seconds", o.limits.run.cpu_seconds}};
 }
 
 run::Options options_from_json(const json& j) {
@@ -99,6 +100,9 @@ run::Options options_from_json(const json& j) {
   o.policy.isolation = j.value("isolation", "") == "none" ? sandbox::Isolation::unsafe_none
                                                           : sandbox::Isolation::sandboxed;
   o.compiler = build::compiler_from_string(j.value("compiler", "auto"));
+  // Only ever lower than the daemon's own (a grade's scenario limit, grade/pipeline.h).
+  const double cpu = j.value("run_cpu_seconds", o.limits.run.cpu_seconds);
+  if (cpu > 0 && cpu < o.limits.run.cpu_seconds) o.limits.run.cpu_seconds = cpu;
   return o;
 }
 

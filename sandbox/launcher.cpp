@@ -179,6 +179,9 @@ class ProcessImpl final : public Process {
     stdin_fd_ = -1;
   }
   void restart_wall_clock() override { start_ = Clock::now(); }
+  void lower_cpu_limit(double seconds) override {
+    if (seconds > 0 && seconds < spec_.limits.cpu_seconds) spec_.limits.cpu_seconds = seconds;
+  }
 
   Result wait() override {
     Observation o;

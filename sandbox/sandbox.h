@@ -116,6 +116,10 @@ class Process {
   // Wall time counts from now (before wait()): a runner started ahead of time, waiting in a
   // pool, is timed from when it is given its program. CPU time is never reset.
   virtual void restart_wall_clock() = 0;
+  // Lowers the CPU limit of a step already started (a pooled runner given a program with a
+  // tighter budget than the pool's), counting what it has used so far. Enforced by the cgroup
+  // watch; under the rlimit fallback the limit the step started with stays the bound.
+  virtual void lower_cpu_limit(double seconds) = 0;
 };
 
 // Launches the step; an unusable sandbox yields a Process whose wait() reports internal_error

@@ -106,7 +106,7 @@ CheckReport check_rubric(const Rubric& r, const Environment& env, const std::str
   auto problem = [&](const std::string& p) { rep.problems.push_back(p); };
   try {
     const Runs first = reference_runs(r, env, /*fresh=*/true);
-    const Runs second = run_scenarios(r, r.reference, work_dir + "/reference-again", env);
+    const Runs second = run_scenarios(r, r.reference, work_dir + "/reference-again", env, &first);
     const Golden g1 = golden_of(r, first), g2 = golden_of(r, second);
     for (const auto& [scenario, caps] : g1)
       for (const auto& [capture, sha] : caps)
@@ -140,7 +140,7 @@ CheckReport check_rubric(const Rubric& r, const Environment& env, const std::str
       Runs runs;
       try {
         check_submission(r, v.files);
-        runs = run_scenarios(r, v.files, dir, env);
+        runs = run_scenarios(r, v.files, dir, env, &first);
       } catch (const run::InputError& e) {
         problem(label + ": refused as bad input: " + e.what());
         continue;

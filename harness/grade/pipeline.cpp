@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -104,8 +105,13 @@ sandbox::ShaderCache shader_cache_for(const Environment& env, bool reference) {
   return {reference && env.references_write_shaders ? M::write : M::read, env.shader_db};
 }
 
+double scenario_cpu_limit(double reference_cpu, double ceiling) {
+  if (!(reference_cpu > 0)) return ceiling;  // not measured: the environment's own
+  return std::min(ceiling, std::max(kCpuFloorSeconds, kCpuFactor * reference_cpu));
+}
+
 Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
-                   const std::string& out_dir, const Environment& env) {
+                   const std::string& out_dir, const Environment& env, const Runs* reference) {
   Runs runs;
   // The course's assets go with every run; a student's own file of the same name takes the
   // asset's place (staging refuses two files of one name).
@@ -114,7 +120,8 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   std::vector<std::string> all = files;
   for (const std::string& a : r.assets)
     if (!given.count(fs::path(a).filename().string())) all.push_back(a);
-  for (const Scenario& s : r.scenarios) {
+  for (size_t i = 0; i < r.scenarios.size(); ++i) {
+    const Scenario& s = r.scenarios[i];
     run::Options o;
     o.files = all;
     o.script = s.script;
@@ -122,6 +129,11 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.out_dir = (fs::path(out_dir) / "runs" / s.id).string();
     o.policy = env.policy;
     o.limits = env.limits;
+    if (reference && i < reference->scenarios.size()) {
+      const json& ref = reference->scenarios[i].run;
+      const double cpu = ref.contains("run") ? ref["run"].value("cpu_seconds", 0.0) : 0.0;
+      o.limits.run.cpu_seconds = scenario_cpu_limit(cpu, env.limits.run.cpu_seconds);
+    }
     o.pool = env.pool;
     o.install = env.install;
     o.shader_cache = shader_cache_for(env, false);
@@ -157,7 +169,7 @@ Graded grade_submission(const Rubric& r, const std::vector<std::string>& files,
   const double ref_ms = ms_since(tr);
   if (progress) progress("running");
   const auto ts = std::chrono::steady_clock::now();
-  const Runs submission = run_scenarios(r, files, out_dir, env);
+  const Runs submission = run_scenarios(r, files, out_dir, env, &reference);
   const double run_ms = ms_since(ts);
   if (progress) progress("comparing");
   const auto tg = std::chrono::steady_clock::now();

@@ -54,8 +54,17 @@ void check_submission(const Rubric& rubric, const std::vector<std::string>& file
 ScenarioRun load_run(const std::string& dir, nlohmann::json run_json);
 
 // Runs `files` (with the assignment's assets) over every scenario into out_dir/runs/<scenario>/.
+// With the reference's runs, each scenario's CPU limit is scenario_cpu_limit of the reference's.
 Runs run_scenarios(const Rubric& rubric, const std::vector<std::string>& files,
-                   const std::string& out_dir, const Environment& env);
+                   const std::string& out_dir, const Environment& env,
+                   const Runs* reference = nullptr);
+
+// The CPU a submission's run of a scenario may use when the reference's run of it took
+// `reference_cpu` seconds (its start-up included, as the submission's is): kCpuFactor times as
+// much, at least kCpuFloorSeconds, at most `ceiling` (the environment's run limit). A program
+// that never ends then holds a worker for seconds, not for the whole ceiling, on every scenario.
+inline constexpr double kCpuFactor = 10, kCpuFloorSeconds = 2;
+double scenario_cpu_limit(double reference_cpu, double ceiling);
 
 // The options every grade of the rubric uses: its image criteria's care masks, loaded.
 GradeOptions grade_options(const Rubric& rubric);

@@ -87,7 +87,11 @@ json finish(json j, const sandbox::Result& r, const Results& res, const Options&
 // The runner of this run: the pooled one, else one started now and kept in `started`.
 sandbox::Process* runner_for(WarmRunner* warm, std::unique_ptr<sandbox::Process>* started,
                              const Staged& st, const View& v, const Options& o) {
-  if (warm) return warm->proc.get();
+  if (warm) {
+    // Started with the pool's limits; this run's may be tighter (grade: the reference's CPU).
+    warm->proc->lower_cpu_limit(o.limits.run.cpu_seconds);
+    return warm->proc.get();
+  }
   sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run, o.shader_cache);
   spec.argv = {v.runtime + "/glgrade-runner"};
   spec.stdin_pipe = true;
@@ -210,7 +214,8 @@ StepLimits::StepLimits() {
   // The slowest reference run takes 0.6 s of CPU (lab07/app3-sleep's runner, start-up
   // included): 5 s leaves a student's slower program 8 times that, and a program that loops
   // holds a worker (and a core) for 5 s instead of 10 — at a deadline, 20 loopers in 1000
-  // hand-ins took 200 of the 2-core machine's seconds.
+  // hand-ins took 200 of the 2-core machine's seconds. A grade narrows it per scenario from the
+  // reference's own CPU (grade::scenario_cpu_limit).
   run.cpu_seconds = 5;
   run.wall_seconds = 10;
   // A busy machine's CPU goes first to whoever asks a service for an answer (an HTTP thread,

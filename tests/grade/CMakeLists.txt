@@ -9,6 +9,7 @@ add_executable(grade_tests
   output_test.cpp
   submission_test.cpp
   shader_cache_test.cpp
+  cpu_limit_test.cpp
   fixtures.cpp
 )
 target_link_libraries(grade_tests PRIVATE glgrade_grade GTest::gtest_main)

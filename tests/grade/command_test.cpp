@@ -167,6 +167,18 @@ TEST_F(GradeCommandTest, AProgramThatNeverReturnsToItsEventLoopGetsAGrade) {
       << g["verdict_text"];
 }
 
+TEST_F(GradeCommandTest, AProgramThatSpinsIsStoppedAtItsScenariosCpuLimitNotTheCeiling) {
+  // lab02/app1's reference takes ~0.15 s of CPU: the limit is the 2 s floor, not the 5 s ceiling.
+  const std::string src = write("spin/patrat.c", patrat_with("for (volatile int i = 1; i;) {}"));
+  const Result r = glgrade("grade -a lab02/app1 " + src + " --out " + tmp + "/g --lang en");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json g = read_json(tmp + "/g/grade.json");
+  EXPECT_EQ(g["verdict"], "time_limit") << g.dump(1);
+  const json run = read_json(tmp + "/g/runs/keys/run.json");
+  EXPECT_NE(run.value("verdict_detail", "").find("(limit 2.0 s)"), std::string::npos)
+      << run.value("verdict_detail", "");
+}
+
 TEST_F(GradeCommandTest, ACompileErrorShowsTheStudentsFileAndLine) {
   const std::string src = write("err/patrat.c", patrat_with("glClear(GL_COLOR_BUFFER_BIT)\n glFlush();"));
   const Result r = glgrade("grade -a lab02/app1 " + src + " --out " + tmp + "/g --lang en");

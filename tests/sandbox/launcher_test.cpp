@@ -75,6 +75,21 @@ TEST(Launcher, BoxEnvironmentForcesTheShaderCacheOffAndFillsDefaults) {
   EXPECT_TRUE(has("MALLOC_ARENA_MAX=2"));
 }
 
+TEST(Launcher, ALoweredCpuLimitStopsAStepAlreadyStarted) {
+  Spec s = shell("read go; while :; do :; done");  // spins once it is given its line
+  s.stdin_pipe = true;
+  s.limits.cpu_seconds = 5;
+  auto proc = start(s, kBox);
+  proc->lower_cpu_limit(1);
+  proc->lower_cpu_limit(3);  // never raised again
+  (void)!::write(proc->stdin_fd(), "go\n", 3);
+  proc->close_stdin();
+  const Result r = proc->wait();
+  EXPECT_EQ(r.verdict, Verdict::time_limit) << r.detail;
+  EXPECT_NE(r.detail.find("(limit 1.0 s)"), std::string::npos) << r.detail;
+  EXPECT_LT(r.cpu_seconds, 2.0) << r.detail;
+}
+
 TEST(Launcher, StdinPipeDeliversALineSentAfterLaunch) {
   Spec s = shell("read cmd path; echo \"got $cmd $path\"");
   s.stdin_pipe = true;
