@@ -20,8 +20,9 @@ uid_t slot_uid(int slot);
 
 // The environment of a sandboxed step: Spec::env plus the box's defaults for what it leaves out
 // (HOME, TMPDIR, PATH, LP_NUM_THREADS, MALLOC_ARENA_MAX). Mesa's shader cache is the one
-// `shader_cache` says (shader_cache.h): every MESA_SHADER_CACHE_* and MESA_DISK_CACHE_* of `env`
-// is dropped, so that a step cannot point Mesa at a cache the sandbox did not give it.
+// `shader_cache` says (shader_cache.h): every MESA_SHADER_CACHE_*, MESA_DISK_CACHE_* and
+// MESA_GLSL_CACHE_* of `env` is dropped, so that a step cannot point Mesa at a cache the
+// sandbox did not give it.
 std::vector<std::string> box_environment(const std::vector<std::string>& env,
                                          const ShaderCache& shader_cache = {});
 

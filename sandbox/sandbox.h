@@ -58,7 +58,9 @@ struct ShaderCache {
   enum class Mode { off, read, write };
   Mode mode = Mode::off;
   std::string host_dir;
-  bool operator==(const ShaderCache& o) const { return mode == o.mode && host_dir == o.host_dir; }
+  bool operator==(const ShaderCache& o) const {  // every "off" is the same, whatever the folder
+    return mode == o.mode && (mode == Mode::off || host_dir == o.host_dir);
+  }
 };
 
 // An output pipe from the child: child_fd inside, collected up to cap_bytes on the host.

@@ -111,7 +111,8 @@ void Workers::loop(int index) {
   try {
     pool = std::make_unique<run::RunnerPool>(
         run::Install::from_build(), policy, limits.run, 1,
-        sandbox::ShaderCache{sandbox::ShaderCache::Mode::read, shader_db_});
+        shader_db_.empty() ? sandbox::ShaderCache{}
+                           : sandbox::ShaderCache{sandbox::ShaderCache::Mode::read, shader_db_});
     pool->refill();  // from this thread, which the runners' boxes die with
     metrics_.pool_warm += static_cast<int>(pool->waiting());
   } catch (const std::exception& e) {

@@ -20,8 +20,10 @@ RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits 
     : install_(std::move(install)),
       policy_(policy),
       limits_(limits),
-      shaders_(shaders.mode == sandbox::ShaderCache::Mode::write ? sandbox::ShaderCache{}
-                                                                 : std::move(shaders)),
+      // Never writing; and a cache without a folder is none, as a run without one asks.
+      shaders_(shaders.mode == sandbox::ShaderCache::Mode::write || shaders.host_dir.empty()
+                   ? sandbox::ShaderCache{}
+                   : std::move(shaders)),
       size_(size) {}
 
 RunnerPool::~RunnerPool() {

@@ -147,6 +147,11 @@ TEST_F(ShaderCacheTest, AWritingRunNeverTakesAPooledRunnerThatReads) {
   run::RunnerPool writing(run::Install::from_build(), policy, run::StepLimits().run, 1,
                           {Mode::write, db_});
   EXPECT_EQ(writing.shader_cache().mode, Mode::off);
+  // Nor made to read nothing: a run without a cache still takes its runners.
+  run::RunnerPool no_folder(run::Install::from_build(), policy, run::StepLimits().run, 1,
+                            {Mode::read, ""});
+  no_folder.refill();
+  EXPECT_EQ(run_with(Mode::off, false, &no_folder).run.value("runner", ""), "pooled");
 }
 
 TEST(ShaderDbFolder, RefusesAFolderTheSlotsCannotReach) {
