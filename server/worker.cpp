@@ -244,7 +244,7 @@ void Workers::grade_job(int index, const Job& job, void* pool_ptr) {
     rec.grade_json = g.grade_json.dump(-1, ' ', false, json::error_handler_t::replace);
     rec.outputs = outputs_of(out);
     // The reference's frames, for the pages' flip between reference and submission.
-    const grade::Runs ref = grade::reference_runs(*rubric, env);
+    const grade::Runs& ref = g.reference;  // not loaded again: its frames were decoded once
     for (size_t i = 0; i < ref.scenarios.size() && i < rubric->scenarios.size(); ++i)
       for (const auto& [capture, file] : ref.scenarios[i].frame_files)
         rec.outputs.push_back({"reference/" + rubric->scenarios[i].id + "/" + capture + ".png",

@@ -165,7 +165,8 @@ Graded grade_submission(const Rubric& r, const std::vector<std::string>& files,
   if (ec) throw run::InputError("cannot make the output folder " + out_dir + ": " + ec.message());
   Graded g;
   const auto tr = std::chrono::steady_clock::now();
-  const Runs reference = reference_runs(r, env);
+  g.reference = reference_runs(r, env);
+  const Runs& reference = g.reference;
   const double ref_ms = ms_since(tr);
   if (progress) progress("running");
   const auto ts = std::chrono::steady_clock::now();

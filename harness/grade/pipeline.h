@@ -73,6 +73,7 @@ struct Graded {
   GradeResult result;
   nlohmann::ordered_json grade_json;
   nlohmann::json timing;  // ms: runs, references, grading, writing, total
+  Runs reference;         // the reference's runs it was compared with (frames and their files)
 };
 
 // The whole grade of one submission into out_dir (grade.json, feedback.md, evidence/, runs/,
