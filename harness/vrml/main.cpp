@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/mesa_cache.h"
 #include "common/read_file.h"
 #include "player.h"
 #include "protocol/channel.h"
@@ -59,5 +60,7 @@ int main(int argc, char** argv) {
       return grader_fault(e.what());
     }
   }
-  return glgrade::vrml::play(run);
+  const int status = glgrade::vrml::play(run);
+  glgrade::wait_for_mesa_cache_writes();
+  return status;
 }

@@ -12,11 +12,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
+#include "common/mesa_cache.h"
 #include "common/read_file.h"
 #include "core/runtime.h"
 #include "load.h"
@@ -68,51 +67,6 @@ std::string read_control_line() {
 
 namespace glgrade::rt {
 
-namespace {
-
-// The state letter and wait channel of one of our threads, "" if it is gone.
-std::string thread_state(const std::string& task) {
-  std::ifstream stat(task + "/stat");
-  std::string line;
-  std::getline(stat, line);
-  const size_t paren = line.rfind(')');
-  if (paren == std::string::npos || paren + 2 >= line.size()) return "";
-  std::ifstream wchan(task + "/wchan");
-  std::string w;
-  std::getline(wchan, w);
-  return std::string(1, line[paren + 2]) + " " + w;
-}
-
-// In a box that writes the shader cache (sandbox::ShaderCache::Mode::write), Mesa writes each
-// compiled shader from a thread of its own ("disk$0", at the lowest priority), and exit() drops
-// what that thread has not written yet: under load, most of a reference's shaders. Waits, at
-// most 2 s, until the thread has been asleep on its queue (a futex) twice in a row, 10 ms apart.
-void wait_for_shader_cache_writes() {
-  if (!std::getenv("GLGRADE_SHADER_CACHE_WRITE")) return;
-  std::vector<std::string> writers;
-  std::error_code ec;
-  for (const auto& t : std::filesystem::directory_iterator("/proc/self/task", ec)) {
-    std::ifstream comm(t.path() / "comm");
-    std::string name;
-    std::getline(comm, name);
-    if (name.find("disk$") != std::string::npos) writers.push_back(t.path().string());  // "proc:disk$0"
-  }
-  if (writers.empty()) return;
-  int idle_in_a_row = 0;
-  for (int i = 0; i < 200 && idle_in_a_row < 2; ++i) {
-    bool idle = true;
-    for (const std::string& w : writers) {
-      const std::string st = thread_state(w);
-      if (!st.empty() && !(st[0] == 'S' && st.find("futex") != std::string::npos)) idle = false;
-    }
-    idle_in_a_row = idle ? idle_in_a_row + 1 : 0;
-    timespec ts{0, 10 * 1000 * 1000};
-    ::nanosleep(&ts, nullptr);
-  }
-}
-
-}  // namespace
-
 void send_end() {
   if (g_end_sent) return;
   g_end_sent = true;
@@ -126,7 +80,7 @@ void send_end() {
 
 void finish_run(int exit_code) {
   std::fflush(nullptr);
-  wait_for_shader_cache_writes();
+  glgrade::wait_for_mesa_cache_writes();
   std::exit(exit_code);
 }
 
