@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -160,16 +161,28 @@ Runs reference_runs(const Rubric& r, const Environment& env, bool fresh) {
   Runs runs;
   for (const Scenario& s : r.scenarios) {
     const std::string dir = cache + "/references/" + reference_key(r, s, build_id);
-    if (!fresh && fs::is_regular_file(dir + "/run.json", ec) && shaders_kept(dir, env)) {
+    std::optional<ScenarioRun> kept;
+    if (!fresh && fs::is_regular_file(dir + "/run.json", ec)) {
       try {
-        runs.scenarios.push_back(load_run(dir, json::parse(read_small(dir + "/run.json"))));
-        continue;
+        kept = load_run(dir, json::parse(read_small(dir + "/run.json")));
       } catch (const std::exception&) {
         // A damaged entry is made again below.
       }
     }
+    if (kept && shaders_kept(dir, env)) {
+      runs.scenarios.push_back(std::move(*kept));
+      continue;
+    }
     const std::string tmp = dir + ".tmp-" + unique_suffix();
     json made = run_reference(r, s, tmp, env);
+    if (kept) {
+      // Run again only to write the shader database: the entry stays as it was (a grade on
+      // another worker may be reading its files), with the marker of what was written.
+      write_atomically(dir + "/" + kShadersKept, read_small(tmp + "/" + kShadersKept));
+      fs::remove_all(tmp, ec);
+      runs.scenarios.push_back(std::move(*kept));
+      continue;
+    }
     fs::remove_all(dir, ec);  // fresh, or damaged
     fs::rename(tmp, dir, ec);
     if (ec) {

@@ -60,8 +60,17 @@ TEST_F(ShaderCacheFor, AnUploadedReferenceOnlyReads) {
 
 TEST_F(ShaderCacheFor, ARenderKeptFromBeforeTheDatabaseIsMadeAgainOnceToWriteIt) {
   EXPECT_EQ(grade_once(), (std::vector<Mode>{Mode::read, Mode::read}));
+  // The kept entry is not replaced (another grade may be reading its files): a file put in it
+  // stays.
+  std::string entry;
+  for (const auto& e : fs::directory_iterator(cache + "/references"))
+    if (e.is_directory()) entry = e.path().string();
+  ASSERT_FALSE(entry.empty());
+  std::ofstream(entry + "/being-read") << "x";
   env.references_write_shaders = true;
   EXPECT_EQ(grade_once(), (std::vector<Mode>{Mode::write, Mode::read}));
+  EXPECT_TRUE(fs::exists(entry + "/being-read"));
+  EXPECT_TRUE(fs::exists(entry + "/shaders-kept"));
   EXPECT_EQ(grade_once(), (std::vector<Mode>{Mode::read}));
   env.shader_db += "-elsewhere";  // another database: its shaders are not in this one
   EXPECT_EQ(grade_once(), (std::vector<Mode>{Mode::write, Mode::read}));
