@@ -178,7 +178,7 @@ Runs reference_runs(const Rubric& r, const Environment& env, bool fresh) {
     if (kept) {
       // Run again only to write the shader database: the entry stays as it was (a grade on
       // another worker may be reading its files), with the marker of what was written.
-      write_atomically(dir + "/" + kShadersKept, read_small(tmp + "/" + kShadersKept));
+      write_atomically(dir + "/" + kShadersKept, shader_cache_for(env, true).host_dir);
       fs::remove_all(tmp, ec);
       runs.scenarios.push_back(std::move(*kept));
       continue;
