@@ -6,6 +6,10 @@
 
 namespace glgrade::sandbox {
 
+namespace {
+constexpr const char* kThpSettings = "/sys/kernel/mm/transparent_hugepage";
+}  // namespace
+
 bool valid_box_path(const std::string& p) {
   if (p.empty() || p[0] != '/') return false;
   if (p.size() > 1 && p.back() == '/') return false;
@@ -27,6 +31,9 @@ std::string append_mount_args(const Spec& spec, std::vector<std::string>* a) {
   add({"--ro-bind", "/usr", "/usr", "--symlink", "usr/lib", "/lib", "--symlink", "usr/lib64",
        "/lib64", "--symlink", "usr/bin", "/bin", "--symlink", "usr/sbin", "/sbin"});
   add({"--ro-bind-try", "/etc/ld.so.cache", "/etc/ld.so.cache"});
+  // Read by glibc's malloc for GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (runners): without it malloc
+  // takes transparent huge pages for unsupported. Only the THP settings of /sys, read-only.
+  add({"--ro-bind-try", kThpSettings, kThpSettings});
   add({"--proc", "/proc", "--dev", "/dev"});
   a->insert(a->end(), {"--size", std::to_string(spec.limits.box_bytes), "--tmpfs", kBoxTmp});
   add({"--dir", kBoxHome});

@@ -63,6 +63,11 @@ sandbox::Spec runner_spec(const View& v, const std::string& work, const Install&
   sandbox::Spec spec = base_spec(v, work, in, Writes::nothing, p);
   spec.limits = limits;
   spec.shader_cache = shaders;
+  // malloc's large blocks and heap in transparent huge pages (madvise): llvmpipe's colour,
+  // depth and texture buffers then fault in 2 MiB at a time instead of 4 KiB. A page fault is
+  // dear in a virtual machine (~10 us here); a lab run took 8 900 of them: 17% of a runner's
+  // CPU, 24% of glgrade-vrml's (bench/README.md). Frames are the same.
+  spec.env.push_back("GLIBC_TUNABLES=glibc.malloc.hugetlb=1");
   spec.cwd = v.box + "/src";
   spec.outputs = {{1, kProgramOutputCap}, {2, kProgramOutputCap}, {3, kResultsCap}};
   return spec;

@@ -140,6 +140,37 @@ TEST(Hostile, ReadEtcPasswdAndShadow) {
             "/etc/passwd: -\n/etc/shadow: -\n/etc/hostname: -\n/root/.bashrc: -\n");
 }
 
+// /sys shows the box its transparent-huge-page settings (glibc's malloc reads them), read-only,
+// and nothing else of the host's: not its devices, cgroups or kernel counters.
+TEST(Hostile, SysShowsOnlyTheHugePageSettings) {
+  Box box(110);
+  box.compile("cat", kCat);
+  const std::string thp = "/sys/kernel/mm/transparent_hugepage/enabled";
+  Result r = box.run("cat", {thp, "/sys/kernel/uevent_seqnum", "/sys/fs/cgroup/cgroup.procs",
+                             "/sys/kernel/mm/ksm/run", "/sys/class/net/lo/address"});
+  ASSERT_EQ(r.verdict, Verdict::ok) << describe(r);
+  std::string host_thp = "-";
+  if (FILE* f = std::fopen(thp.c_str(), "r")) {
+    char buf[4096];
+    size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    host_thp.assign(buf, n);
+    std::fclose(f);
+  }
+  EXPECT_EQ(r.outputs[0].data, thp + ": " + host_thp +
+                                   "\n/sys/kernel/uevent_seqnum: -\n/sys/fs/cgroup/cgroup.procs: "
+                                   "-\n/sys/kernel/mm/ksm/run: -\n/sys/class/net/lo/address: -\n");
+  box.compile("writer", R"(
+#include <stdio.h>
+int main(int argc, char** argv) {
+  FILE* f = fopen(argv[1], "w");
+  printf("%s\n", f && fputs("never", f) >= 0 && fclose(f) == 0 ? "written" : "refused");
+  return 0;
+})");
+  r = box.run("writer", {thp});
+  ASSERT_EQ(r.verdict, Verdict::ok) << describe(r);
+  EXPECT_EQ(r.outputs[0].data, "refused\n");
+}
+
 TEST(Hostile, ReadOtherBoxesAndServiceFiles) {
   Box box(115), other(116);
   other.write("secret.c", "top secret solution");
