@@ -17,6 +17,7 @@ add_library(glgrade_grade STATIC
   output.cpp
   references.cpp
   pipeline.cpp
+  stopped_start.cpp
   check.cpp
 )
 target_include_directories(glgrade_grade PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/harness)

@@ -9,6 +9,7 @@
 #include "build/compile.h"
 #include "harness/compare/image_io.h"
 #include "harness/grade/references.h"
+#include "harness/grade/stopped_start.h"
 
 namespace glgrade::grade {
 namespace fs = std::filesystem;
@@ -120,6 +121,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   std::vector<std::string> all = files;
   for (const std::string& a : r.assets)
     if (!given.count(fs::path(a).filename().string())) all.push_back(a);
+  std::optional<StoppedStart> stopped;  // stopped_start.h
   for (size_t i = 0; i < r.scenarios.size(); ++i) {
     const Scenario& s = r.scenarios[i];
     run::Options o;
@@ -137,7 +139,14 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.pool = env.pool;
     o.install = env.install;
     o.shader_cache = shader_cache_for(env, false);
-    json j = env.run_program(o);  // run::InputError passes through: bad input
+    json j;
+    if (stopped && starts_alike(*stopped, s, o.limits.run)) {
+      fs::create_directories(o.out_dir);
+      j = run_like(*stopped, s);
+    } else {
+      j = env.run_program(o);  // run::InputError passes through: bad input
+      if (!stopped) stopped = stopped_before_first_frame(s, o.limits.run, j);
+    }
     {
       std::ofstream out(o.out_dir + "/run.json");
       out << j.dump(1, ' ', false, json::error_handler_t::replace);

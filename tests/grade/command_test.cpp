@@ -179,6 +179,24 @@ TEST_F(GradeCommandTest, AProgramThatSpinsIsStoppedAtItsScenariosCpuLimitNotTheC
       << run.value("verdict_detail", "");
 }
 
+TEST_F(GradeCommandTest, AProgramThatNeverDrawsItsFirstFrameIsStoppedOnceNotInEveryScenario) {
+  // lab06/app1's three scenarios start alike (a 400x400 window, a capture first): what stopped the
+  // first before its first frame would stop the others, so they are not run again.
+  const std::string src = write("spin6/robot.c", patrat_with("for (volatile int i = 1; i;) {}"));
+  const Result r = glgrade("grade -a lab06/app1 " + src + " --out " + tmp + "/g --lang en");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(read_json(tmp + "/g/grade.json")["verdict"], "time_limit");
+  const json first = read_json(tmp + "/g/runs/shoulder/run.json");
+  EXPECT_EQ(first["verdict"], "time_limit");
+  EXPECT_GE(first["run"].value("cpu_seconds", 0.0), 2.0) << first["run"];
+  for (const char* id : {"elbow", "up_down"}) {
+    const json run = read_json(tmp + "/g/runs/" + id + "/run.json");
+    EXPECT_EQ(run["verdict"], "time_limit") << id;
+    EXPECT_EQ(run.value("stopped_like", ""), "shoulder") << id;
+    EXPECT_EQ(run.value("runner", ""), "not run") << id;
+  }
+}
+
 TEST_F(GradeCommandTest, ACompileErrorShowsTheStudentsFileAndLine) {
   const std::string src = write("err/patrat.c", patrat_with("glClear(GL_COLOR_BUFFER_BIT)\n glFlush();"));
   const Result r = glgrade("grade -a lab02/app1 " + src + " --out " + tmp + "/g --lang en");
