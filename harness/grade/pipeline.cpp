@@ -121,10 +121,10 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   std::vector<std::string> all = files;
   for (const std::string& a : r.assets)
     if (!given.count(fs::path(a).filename().string())) all.push_back(a);
-  std::optional<StoppedStart> stopped;  // stopped_start.h
+  std::vector<run::Options> options(r.scenarios.size());
   for (size_t i = 0; i < r.scenarios.size(); ++i) {
     const Scenario& s = r.scenarios[i];
-    run::Options o;
+    run::Options& o = options[i];
     o.files = all;
     o.script = s.script;
     o.script_given = true;
@@ -139,6 +139,21 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.pool = env.pool;
     o.install = env.install;
     o.shader_cache = shader_cache_for(env, false);
+  }
+  // The scenario with the most CPU first: a program it stops before its first frame is then
+  // not run again in any other that starts alike (stopped_start.h), whatever small differences
+  // the references' CPU made between their limits. The runs are independent; only their order
+  // changes, and the results stay in the rubric's.
+  std::vector<size_t> order(r.scenarios.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return options[a].limits.run.cpu_seconds > options[b].limits.run.cpu_seconds;
+  });
+  runs.scenarios.resize(r.scenarios.size());
+  std::optional<StoppedStart> stopped;
+  for (const size_t i : order) {
+    const Scenario& s = r.scenarios[i];
+    const run::Options& o = options[i];
     json j;
     if (stopped && starts_alike(*stopped, s, o.limits.run)) {
       fs::create_directories(o.out_dir);
@@ -151,7 +166,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
       std::ofstream out(o.out_dir + "/run.json");
       out << j.dump(1, ' ', false, json::error_handler_t::replace);
     }
-    runs.scenarios.push_back(load_run(o.out_dir, std::move(j)));
+    runs.scenarios[i] = load_run(o.out_dir, std::move(j));
   }
   return runs;
 }

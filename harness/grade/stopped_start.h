@@ -1,5 +1,5 @@
 // A program the limits stopped before it showed its first frame, in one scenario of a grade,
-// stops the same way in the next scenario that starts alike: nothing of a script is played
+// stops the same way in any other scenario that starts alike, with no more time: nothing of a script is played
 // before the first frame (docs/script.md), so until then a run depends only on the program, its
 // files and the script's settings (window, idle tick). The grade then does not spend that
 // scenario's seconds again: a program that loops in main held a worker for every scenario's CPU

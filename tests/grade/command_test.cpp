@@ -180,21 +180,28 @@ TEST_F(GradeCommandTest, AProgramThatSpinsIsStoppedAtItsScenariosCpuLimitNotTheC
 }
 
 TEST_F(GradeCommandTest, AProgramThatNeverDrawsItsFirstFrameIsStoppedOnceNotInEveryScenario) {
-  // lab06/app1's three scenarios start alike (a 400x400 window, a capture first): what stopped the
-  // first before its first frame would stop the others, so they are not run again.
+  // lab06/app1's three scenarios start alike (a 400x400 window, a capture first): what stopped
+  // one before its first frame would stop the others, so they are not run again. The one with
+  // the most CPU (from its reference's) runs.
   const std::string src = write("spin6/robot.c", patrat_with("for (volatile int i = 1; i;) {}"));
   const Result r = glgrade("grade -a lab06/app1 " + src + " --out " + tmp + "/g --lang en");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(read_json(tmp + "/g/grade.json")["verdict"], "time_limit");
-  const json first = read_json(tmp + "/g/runs/shoulder/run.json");
-  EXPECT_EQ(first["verdict"], "time_limit");
-  EXPECT_GE(first["run"].value("cpu_seconds", 0.0), 2.0) << first["run"];
-  for (const char* id : {"elbow", "up_down"}) {
+  std::vector<std::string> ran;
+  std::vector<json> not_run;
+  for (const char* id : {"shoulder", "elbow", "up_down"}) {
     const json run = read_json(tmp + "/g/runs/" + id + "/run.json");
     EXPECT_EQ(run["verdict"], "time_limit") << id;
-    EXPECT_EQ(run.value("stopped_like", ""), "shoulder") << id;
-    EXPECT_EQ(run.value("runner", ""), "not run") << id;
+    if (run.value("runner", "") == "not run") {
+      not_run.push_back(run);
+    } else {
+      ran.push_back(id);
+      EXPECT_NE(run.value("verdict_detail", "").find("CPU time"), std::string::npos) << run;
+    }
   }
+  ASSERT_EQ(ran.size(), 1u);
+  ASSERT_EQ(not_run.size(), 2u);
+  for (const json& run : not_run) EXPECT_EQ(run.value("stopped_like", ""), ran[0]) << run;
 }
 
 TEST_F(GradeCommandTest, ACompileErrorShowsTheStudentsFileAndLine) {

@@ -112,15 +112,42 @@ TEST(StoppedStart, AScriptThatMayPlaySomethingBeforeItsFirstCaptureSpeaksForNoOt
   }
 }
 
-TEST(StoppedStart, AScenarioWithMoreCpuOrAnotherIdleTickIsRunAnyway) {
+TEST(StoppedStart, TheScenarioWithTheMostCpuRunsFirstAndSpeaksForTheOthers) {
   const char* two = R"([{"id": "a", "script": {"steps": [{"capture": "initial"}]}},
     {"id": "b", "script": {"steps": [{"capture": "other"}]}}])";
-  // b's reference took 0.35 s: b gets 3.5 s where a had 2 s, and the program may need them.
-  EXPECT_EQ(grade_with(two, stopped(), {0.1, 0.35}).ran, (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(grade_with(two, stopped(), {0.35, 0.1}).ran, (std::vector<std::string>{"a"}));
+  // b's reference took 0.35 s: b gets 3.5 s, a 2 s. Run first, b stopped says what a would do.
+  Graded g = grade_with(two, stopped(), {0.1, 0.35});
+  EXPECT_EQ(g.ran, (std::vector<std::string>{"b"}));
+  EXPECT_EQ(g.runs.at("a").value("stopped_like", ""), "b");
+  g = grade_with(two, stopped(), {0.35, 0.1});
+  EXPECT_EQ(g.ran, (std::vector<std::string>{"a"}));
+  EXPECT_EQ(g.runs.at("b").value("stopped_like", ""), "a");
+}
+
+TEST(StoppedStart, AnotherIdleTickIsAnotherStart) {
   const char* ticks = R"([{"id": "a", "script": {"steps": [{"capture": "initial"}]}},
     {"id": "b", "script": {"idle_tick_ms": 20, "steps": [{"capture": "other"}]}}])";
   EXPECT_EQ(grade_with(ticks, stopped()).ran, (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(StoppedStart, MoreCpuOrWallTimeThanTheStoppedRunHadIsNotAlike) {
+  Scenario a{"a", script::parse(json::parse(R"({"steps": [{"capture": "initial"}]})")), {}};
+  Scenario b{"b", script::parse(json::parse(R"({"steps": [{"key": "UP"}]})")), {}};
+  sandbox::Limits limits;
+  limits.cpu_seconds = 2;
+  limits.wall_seconds = 10;
+  const auto st = stopped_before_first_frame(a, limits, stopped());
+  ASSERT_TRUE(st.has_value());
+  EXPECT_TRUE(starts_alike(*st, b, limits));
+  sandbox::Limits more = limits;
+  more.cpu_seconds = 2.01;
+  EXPECT_FALSE(starts_alike(*st, b, more));
+  more = limits;
+  more.wall_seconds = 10.5;
+  EXPECT_FALSE(starts_alike(*st, b, more));
+  sandbox::Limits less = limits;
+  less.cpu_seconds = 1.5;
+  EXPECT_TRUE(starts_alike(*st, b, less));
 }
 
 }  // namespace
