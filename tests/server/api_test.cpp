@@ -14,9 +14,17 @@ namespace {
 const std::string kReference = "reference_labs/lab02/app1_patrat.c";
 const std::string kSwapped = "reference_labs/lab02/variants/app1/bug_up_down_swapped.c";
 
+// Made by the first test of this process that needs it, removed when the process ends (ctest
+// runs each test in a process of its own: without this, every one left a folder in /tmp).
 std::string shared_cache() {
-  static const std::string dir = temp_dir("refcache");
-  return dir;
+  static const struct Folder {
+    std::string path = temp_dir("refcache");
+    ~Folder() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  } dir;
+  return dir.path;
 }
 
 // One assignment of GET /api/v1/assignments, by its id (the list holds every built-in lab).
