@@ -16,6 +16,8 @@
 #include <sstream>
 #include <thread>
 
+#include "sandbox/namespaces.h"
+
 #ifndef CGROUP2_SUPER_MAGIC
 #define CGROUP2_SUPER_MAGIC 0x63677270
 #endif
@@ -100,17 +102,6 @@ std::string own_path(const std::string& name) {
 // box's pid 1 sleeps on for ever in the dead host's group; its group is the one handle on it.
 // Only a host of our own pid namespace can be known dead by its pid: the name carries the
 // namespace, and a group of another namespace's host is never emptied (at most removed if empty).
-const std::string& own_pid_namespace() {
-  static const std::string ns = [] {
-    char link[64] = {};
-    const ssize_t n = ::readlink("/proc/self/ns/pid", link, sizeof link - 1);
-    const std::string s = n > 0 ? std::string(link, n) : "";  // "pid:[4026531836]"
-    const size_t a = s.find('['), b = s.find(']');
-    return a != std::string::npos && b != std::string::npos ? s.substr(a + 1, b - a - 1) : "0";
-  }();
-  return ns;
-}
-
 void sweep_stale(const std::string& parent) {
   DIR* d = ::opendir(parent.c_str());
   if (!d) return;

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <grp.h>
+#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -66,6 +67,22 @@ std::string probe_namespaces(uid_t uid, gid_t gid) {
   return "bubblewrap cannot create a box as uid " + std::to_string(uid) +
          " (user namespaces disabled or an unprivileged container?)" +
          (msg.empty() ? "" : ": " + msg);
+}
+
+const std::string& own_pid_namespace() {
+  static const std::string ns = [] {
+    char link[64] = {};
+    const ssize_t n = ::readlink("/proc/self/ns/pid", link, sizeof link - 1);
+    const std::string s = n > 0 ? std::string(link, n) : "";  // "pid:[4026531836]"
+    const size_t a = s.find('['), b = s.find(']');
+    return a != std::string::npos && b != std::string::npos ? s.substr(a + 1, b - a - 1) : "0";
+  }();
+  return ns;
+}
+
+bool host_is_gone(long pid, const std::string& ns) {
+  if (pid <= 0 || ns != own_pid_namespace()) return false;
+  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
 }  // namespace glgrade::sandbox

@@ -17,4 +17,12 @@ std::string probe_namespaces(uid_t uid, gid_t gid);
 
 inline constexpr const char* kBwrap = "/usr/bin/bwrap";
 
+// The inode number of this process's pid namespace ("4026531836"), "0" if unknown. What a host
+// leaves behind (cgroups, work folders) carries its pid and this, so that a later process can
+// tell that host is gone: a pid only means something within its own namespace.
+const std::string& own_pid_namespace();
+
+// True when `pid` of pid namespace `ns` is known to have exited: ours, and no such process.
+bool host_is_gone(long pid, const std::string& ns);
+
 }  // namespace glgrade::sandbox

@@ -6,10 +6,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -18,6 +21,7 @@
 #include "build/renames.h"
 #include "common/read_file.h"
 #include "run.h"
+#include "sandbox/namespaces.h"
 #include "sandbox/upload.h"
 
 namespace glgrade::run {
@@ -44,9 +48,30 @@ bool is_name_char(char c) {
 
 }  // namespace
 
+void sweep_work_dirs_of_gone_hosts(const std::string& tmp) {
+  std::error_code ec;
+  for (const fs::directory_entry& e : fs::directory_iterator(tmp, ec)) {
+    const std::string name = e.path().filename().string();
+    long pid = 0;
+    char ns[32] = {}, rest[16] = {};
+    int end = 0;
+    if (std::sscanf(name.c_str(), "glgrade-%ld-%31[0-9]-%15[A-Za-z0-9]%n", &pid, ns, rest, &end) ==
+            3 &&
+        static_cast<size_t>(end) == name.size() && std::strlen(rest) == 6 &&
+        sandbox::host_is_gone(pid, ns) && !e.is_symlink(ec) && e.is_directory(ec))
+      fs::remove_all(e.path(), ec);
+  }
+}
+
 std::string make_work_dir() {
-  const char* tmp = std::getenv("TMPDIR");
-  std::string templ = std::string(tmp && *tmp ? tmp : "/tmp") + "/glgrade-XXXXXX";
+  const char* env_tmp = std::getenv("TMPDIR");
+  const std::string tmp = env_tmp && *env_tmp ? env_tmp : "/tmp";
+  // A host killed with SIGKILL leaves its folders (its warm runners', a submission being run):
+  // the first of a later process of the same pid namespace removes them.
+  static std::once_flag swept;
+  std::call_once(swept, [&] { sweep_work_dirs_of_gone_hosts(tmp); });
+  std::string templ = tmp + "/glgrade-" + std::to_string(::getpid()) + "-" +
+                      sandbox::own_pid_namespace() + "-XXXXXX";
   if (!::mkdtemp(templ.data())) throw std::runtime_error("cannot create a work folder in " + templ);
   ::chmod(templ.c_str(), 0755);
   for (const char* sub : {"src", "build", "home", "tmp"}) {

@@ -47,7 +47,11 @@ struct Staged {
 Staged stage(const std::vector<std::string>& files, const std::string& include_dir,
              const std::string& work = "");
 
-// A fresh work folder: src/ build/ home/ tmp/, writable by the slot UIDs.
+// A fresh work folder, TMPDIR/glgrade-<pid>-<pid namespace>-XXXXXX with src/ build/ home/ tmp/
+// writable by the slot UIDs. The first call of a process removes those of hosts of its pid
+// namespace that are gone (killed before they could).
 std::string make_work_dir();
+// The removal itself, in the folder `tmp`.
+void sweep_work_dirs_of_gone_hosts(const std::string& tmp);
 
 }  // namespace glgrade::run

@@ -136,7 +136,12 @@ TestService::TestService(const std::string& backend, int workers,
   config_.submit_every_seconds = 0.001;
   config_.requests_per_second = 10000;
   config_.request_burst = 10000;
+  const std::string own_data = config_.data_dir;
   if (tweak) tweak(config_);
+  if (config_.data_dir != own_data) {  // the test brought its own (and removes it)
+    std::error_code ec;
+    fs::remove_all(own_data, ec);
+  }
   service_ = std::make_unique<server::Service>(config_);
   service_->start();
 }
