@@ -2,8 +2,10 @@
 // process started fresh (exec, libLLVM's relocation, the OSMesa context, one lit triangle at
 // 500x500 with llvmpipe's JIT) against a child forked from a warm process that has made its
 // context and drawn the same state before (its shader variants compiled), and against such a
-// child drawing a state its parent never drew (one new variant to compile). Medians of each
-// child's own CPU (wait4), interleaved; ratios against the fresh process.
+// child drawing a state its parent never drew (one new variant to compile), and against a child
+// forked from a process that has only loaded the libraries (no context yet: the child makes its
+// own, as a zygote that keeps no Mesa state between students would). Medians of each child's own
+// CPU (wait4), interleaved; ratios against the fresh process.
 //   build/bench/forkserver/bench_fork_probe [N=21]   (run with LP_NUM_THREADS=0 GALLIVM_PERF=nopt,
 //   the runner's environment)
 #include <GL/gl.h>
@@ -40,7 +42,8 @@ static void draw(int blend) {
   glFinish();
 }
 
-// The child's own CPU in ms; `how`: 0 exec a fresh process, 1 draw the parent's state, 2 a new one.
+// The child's own CPU in ms; `how`: 0 exec a fresh process, 1 draw the parent's state, 2 a new
+// one, 3 make a context and draw (the parent has none).
 static double child_ms(int how) {
   const pid_t p = fork();
   if (p == 0) {
@@ -48,6 +51,7 @@ static double child_ms(int how) {
       execl("/proc/self/exe", "bench_fork_probe", "--child", (char*)0);
       _exit(127);
     }
+    if (how == 3) make_context();
     draw(how == 2);
     _exit(0);
   }
@@ -82,18 +86,27 @@ int main(int argc, char** argv) {
     fprintf(stderr, "usage: bench_fork_probe [N=21] (1..1000)\n");
     return 2;
   }
+  double* t[4];
+  double* fresh_all = calloc(2 * n, sizeof(double));
+  for (int k = 0; k < 4; ++k) t[k] = calloc(n, sizeof(double));
+  for (int i = 0; i < n; ++i) {  // the parent with its libraries only
+    fresh_all[i] = child_ms(0);
+    t[3][i] = child_ms(3);
+  }
   make_context();  // the warm parent: its context, and the state drawn once
   draw(0);
-  double* t[3];
-  for (int k = 0; k < 3; ++k) t[k] = calloc(n, sizeof(double));
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) t[k][i] = child_ms(k);
-  const double fresh = median(t[0], n), cached = median(t[1], n), fresh_variant = median(t[2], n);
+  for (int i = 0; i < n; ++i) fresh_all[n + i] = t[0][i];
+  const double fresh = median(fresh_all, 2 * n), cached = median(t[1], n),
+               fresh_variant = median(t[2], n), own_context = median(t[3], n);
   printf("runs: %d (interleaved), CPU of each child, median\n", n);
   printf("%-58s %6.1f ms\n", "fresh process: start, context, one lit triangle (baseline)", fresh);
   printf("%-58s %6.1f ms   ratio %.2f\n", "forked from a warm process, the state it drew", cached,
          cached / fresh);
   printf("%-58s %6.1f ms   ratio %.2f\n", "forked from a warm process, a state it never drew",
          fresh_variant, fresh_variant / fresh);
+  printf("%-58s %6.1f ms   ratio %.2f\n", "forked before any context: its own context, drawing",
+         own_context, own_context / fresh);
   return 0;
 }
