@@ -34,6 +34,7 @@ json run_like(const StoppedStart& stopped, const Scenario& s) {
   json j = stopped.run;
   j["script"] = script::to_json(s.script);
   j["captures"] = json::array();
+  j.erase("run");  // no accounting: nothing ran
   j["timing"] = {{"total_ms", 0.0}};
   j["runner"] = "not run";
   j["stopped_like"] = stopped.scenario;

@@ -1,9 +1,10 @@
 // A program the limits stopped before it showed its first frame, in one scenario of a grade,
-// stops the same way in any other scenario that starts alike, with no more time: nothing of a script is played
-// before the first frame (docs/script.md), so until then a run depends only on the program, its
-// files and the script's settings (window, idle tick). The grade then does not spend that
-// scenario's seconds again: a program that loops in main held a worker for every scenario's CPU
-// limit, and 1% of loopers in a deadline burst took ~13% of its CPU.
+// stops the same way in any other scenario that starts alike and has no more time: nothing of a
+// script is played before the first frame (docs/script.md), so until then a run depends only on
+// the program, its files and the script's settings (window, idle tick). The grade then does not
+// spend that scenario's seconds again: a program that loops in main held a worker for every
+// scenario's CPU limit, and 1% of loopers in a deadline burst took ~13% of its CPU.
+// (A setting added to script::Script must be compared in starts_alike.)
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -16,10 +17,10 @@
 namespace glgrade::grade {
 
 struct StoppedStart {
-  std::string scenario;  // the id of the scenario that was run
-  script::Script settings;  // its script without the steps
+  std::string scenario;                      // the id of the scenario that was run
+  script::Script settings;                   // its script without the steps
   double cpu_seconds = 0, wall_seconds = 0;  // the limits it was stopped under
-  nlohmann::json run;  // its run.json
+  nlohmann::json run;                        // its run.json
 };
 
 // The run stopped before its first frame: a time limit with no capture although its script
@@ -32,7 +33,8 @@ std::optional<StoppedStart> stopped_before_first_frame(const Scenario& s,
 // CPU or wall time.
 bool starts_alike(const StoppedStart& stopped, const Scenario& s, const sandbox::Limits& limits);
 
-// The run.json of `s`, not run, with the stopped run's verdict and a detail that says why.
+// The run.json of `s`, not run: the stopped run's verdict, a detail that says why, no `run`
+// accounting.
 nlohmann::json run_like(const StoppedStart& stopped, const Scenario& s);
 
 }  // namespace glgrade::grade

@@ -86,6 +86,7 @@ TEST(StoppedStart, ALoopBeforeTheFirstFrameIsNotRunAgainForAScenarioThatStartsAl
   EXPECT_NE(b["verdict_detail"].get<std::string>().find("CPU time 2.0 s exceeded"),
             std::string::npos);
   EXPECT_EQ(b["script"]["steps"][0]["key"], "UP");  // its own script, for the feedback
+  EXPECT_FALSE(b.contains("run")) << "no accounting for a run not made";
   EXPECT_FALSE(g.runs.at("c").contains("stopped_like"));
 }
 
