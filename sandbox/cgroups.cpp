@@ -109,8 +109,7 @@ void sweep_stale(const std::string& parent) {
     long pid = 0, n = 0;
     char ns[32] = {};
     const int got = std::sscanf(e->d_name, "glgrade-%ld-%ld-%31[0-9]", &pid, &n, ns);
-    if (got < 1 || pid <= 0) continue;
-    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (got < 1 || !pid_is_gone(pid)) continue;
     const std::string dir = parent + "/" + e->d_name;
     if (got < 3 || own_pid_namespace() != ns) {
       ::rmdir(dir.c_str());

@@ -80,9 +80,12 @@ const std::string& own_pid_namespace() {
   return ns;
 }
 
+bool pid_is_gone(long pid) {
+  return pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
 bool host_is_gone(long pid, const std::string& ns) {
-  if (pid <= 0 || ns != own_pid_namespace()) return false;
-  return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+  return ns == own_pid_namespace() && pid_is_gone(pid);
 }
 
 }  // namespace glgrade::sandbox

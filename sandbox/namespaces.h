@@ -22,6 +22,9 @@ inline constexpr const char* kBwrap = "/usr/bin/bwrap";
 // tell that host is gone: a pid only means something within its own namespace.
 const std::string& own_pid_namespace();
 
+// True when no process of our pid namespace has this pid.
+bool pid_is_gone(long pid);
+
 // True when `pid` of pid namespace `ns` is known to have exited: ours, and no such process.
 bool host_is_gone(long pid, const std::string& ns);
 
