@@ -1,11 +1,13 @@
 #include "sandbox/chain.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <future>
 #include <string>
 
+#include "sandbox/access.h"
 #include "sandbox/launch.h"
 #include "sandbox/mounts.h"
 #include "sandbox/namespaces.h"
@@ -107,6 +109,16 @@ Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   p.switch_uid = true;
   p.uid = slot_uid(policy.slot);
   p.gid = static_cast<gid_t>(p.uid);
+  // bwrap resolves the binds as that UID: a closed folder lets it, and only it, in.
+  for (const Bind& b : spec.binds) {
+    struct stat st {};
+    if (!b.private_folder || (::stat(b.host_path.c_str(), &st) == 0 && (st.st_mode & S_IXOTH)))
+      continue;
+    if (std::string why = open_to_uid(b.host_path, p.uid, b.writable); !why.empty()) {
+      p.setup_error = why;
+      return p;
+    }
+  }
   std::string why_no_cgroup;
   p.cgroup = Cgroup::create(spec.limits, &why_no_cgroup);
   p.memory_accounting = p.cgroup ? p.cgroup->kind() : "rlimit";

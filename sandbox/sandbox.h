@@ -44,6 +44,9 @@ struct Bind {
   std::string host_path;
   std::string box_path;
   bool writable = false;
+  // A folder closed to the host's other users (mode 0700: a submission's work folder): the
+  // box's UID is given access to it by an ACL entry as the box starts (sandbox/access.h).
+  bool private_folder = false;
 };
 
 // llvmpipe's compiled shaders, kept between boxes (sandbox/shader_cache.h, docs/sandbox.md).

@@ -21,6 +21,7 @@
 #include "build/renames.h"
 #include "common/read_file.h"
 #include "run.h"
+#include "sandbox/access.h"
 #include "sandbox/namespaces.h"
 #include "sandbox/upload.h"
 
@@ -73,7 +74,18 @@ std::string make_work_dir() {
   std::string templ = tmp + "/glgrade-" + std::to_string(::getpid()) + "-" +
                       sandbox::own_pid_namespace() + "-XXXXXX";
   if (!::mkdtemp(templ.data())) throw std::runtime_error("cannot create a work folder in " + templ);
-  ::chmod(templ.c_str(), 0755);
+  // mkdtemp's 0700 keeps the host's other users out; each box's UID is let in by an ACL entry
+  // (sandbox/access.h). Where TMPDIR's file system keeps no ACLs, the folder is opened to every
+  // user as before (said once).
+  static const bool closed = [&] {
+    if (sandbox::keeps_acls(templ)) return true;
+    std::fprintf(stderr,
+                 "glgrade: %s keeps no ACLs: work folders are readable by every user of this "
+                 "machine while a submission runs\n",
+                 tmp.c_str());
+    return false;
+  }();
+  if (!closed) ::chmod(templ.c_str(), 0755);
   for (const char* sub : {"src", "build", "home", "tmp"}) {
     std::string p = templ + "/" + sub;
     ::mkdir(p.c_str(), 0777);

@@ -48,7 +48,7 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
              const std::string& work = "");
 
 // A fresh work folder, TMPDIR/glgrade-<pid>-<pid namespace>-XXXXXX with src/ build/ home/ tmp/
-// writable by the slot UIDs. The first call of a process removes those of hosts of its pid
+// writable by the slot UIDs, the folder itself closed to every other user (sandbox/access.h). The first call of a process removes those of hosts of its pid
 // namespace that are gone (killed before they could).
 std::string make_work_dir();
 // The removal itself, in the folder `tmp`.

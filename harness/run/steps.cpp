@@ -20,7 +20,7 @@ View view_for(const sandbox::Policy& p, const std::string& work, const Install& 
 sandbox::Spec base_spec(const View& v, const std::string& work, const Install& in, Writes w,
                         const sandbox::Policy& p) {
   sandbox::Spec s;
-  s.binds = {{work, "/box", false}};
+  s.binds = {{work, "/box", false, /*private_folder=*/true}};
   if (w == Writes::build_folder) s.binds.push_back({work + "/build", "/box/build", true});
   s.binds.push_back({in.runtime_dir, "/glgrade/runtime", false});
   s.binds.push_back({in.include_dir, "/glgrade/include", false});

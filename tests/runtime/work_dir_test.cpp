@@ -2,6 +2,9 @@
 // (its warm runners' folders, a submission being run) is removed by the next process that makes
 // one, and nothing else is.
 #include <gtest/gtest.h>
+#include <dirent.h>
+#include <fcntl.h>
+#include <grp.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +12,8 @@
 #include <fstream>
 
 #include "run/staging.h"
+#include "sandbox/access.h"
+#include "sandbox/chain.h"
 #include "sandbox/namespaces.h"
 
 namespace glgrade::testing {
@@ -64,6 +69,48 @@ TEST(WorkDirs, WhatAGoneHostLeftIsRemovedAndNothingElse) {
   EXPECT_TRUE(fs::exists(tmp / "elsewhere" / "keep.c"));
   std::error_code ec;
   fs::remove_all(tmp, ec);
+}
+
+
+// What `uid` can do with `path` from a child process switched to it: 0 when it could open the
+// path for reading (and list it, for a folder), else the errno.
+int open_as(uid_t uid, const fs::path& path) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (::setgroups(0, nullptr) != 0 || ::setresgid(uid, uid, uid) != 0 ||
+        ::setresuid(uid, uid, uid) != 0)
+      _exit(200);
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) _exit(errno);
+    if (fs::is_directory(path) && ::opendir(path.c_str()) == nullptr) _exit(errno);
+    _exit(0);
+  }
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 255;
+}
+
+// Another account of the grading host (a student with a shell on it) must neither read a
+// submission being graded nor plant a header beside it; the box's own UID must still get in.
+TEST(WorkDirs, AreClosedToOtherUsersOfTheHostAndOpenToTheBoxGivenThem) {
+  if (::geteuid() != 0) GTEST_SKIP() << "switching to other UIDs needs root";
+  const fs::path made = run::make_work_dir();
+  if (!sandbox::keeps_acls(made.string())) GTEST_SKIP() << "TMPDIR keeps no ACLs";
+  std::ofstream(made / "src" / "patrat.c") << "int main(void) { return 0; }\n";
+  const uid_t stranger = 65534, box = sandbox::kSlotUidBase + 7;
+  EXPECT_EQ(open_as(stranger, made), EACCES);
+  EXPECT_EQ(open_as(stranger, made / "src" / "patrat.c"), EACCES);
+  EXPECT_EQ(open_as(box, made / "src" / "patrat.c"), EACCES);
+  ASSERT_EQ(sandbox::open_to_uid(made.string(), box, false), "");
+  EXPECT_EQ(open_as(box, made), 0);
+  EXPECT_EQ(open_as(box, made / "src" / "patrat.c"), 0);
+  EXPECT_EQ(open_as(stranger, made / "src" / "patrat.c"), EACCES);
+  // A second grant for another box keeps the first.
+  ASSERT_EQ(sandbox::open_to_uid(made.string(), box + 1, false), "");
+  EXPECT_EQ(open_as(box, made / "src" / "patrat.c"), 0);
+  EXPECT_EQ(open_as(box + 1, made / "src" / "patrat.c"), 0);
+  std::error_code ec;
+  fs::remove_all(made, ec);
 }
 
 }  // namespace
