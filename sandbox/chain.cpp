@@ -105,9 +105,9 @@ Prepared prepare_sandboxed(const Spec& spec, const Policy& policy) {
   p.extra_fds.emplace_back(fd, seccomp_target);
   p.exec_path = kBwrap;
   p.env = box_environment(spec.env, spec.shader_cache);
-  p.umask = shader_cache_umask(spec.shader_cache);
   p.switch_uid = true;
-  p.uid = slot_uid(policy.slot);
+  p.uid = spec.shader_cache.mode == ShaderCache::Mode::write ? kShaderWriterUid
+                                                             : slot_uid(policy.slot);
   p.gid = static_cast<gid_t>(p.uid);
   // bwrap resolves the binds as that UID: a closed folder lets it, and only it, in.
   for (const Bind& b : spec.binds) {

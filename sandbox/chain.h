@@ -15,6 +15,12 @@ namespace glgrade::sandbox {
 
 inline constexpr uid_t kSlotUidBase = 61000;
 inline constexpr int kMaxSlots = 1000;
+// Every box that writes the shader database (ShaderCache::Mode::write: the installation's own
+// references) runs as this one UID, outside every slot's, whatever its slot: the database is
+// then writable by it alone (and the host), never by a student's box or another user of the
+// host (shader_cache.h). Two references rendering at once share it: the installation's own
+// programs, each in its own box and cgroup.
+inline constexpr uid_t kShaderWriterUid = kSlotUidBase + kMaxSlots;
 
 uid_t slot_uid(int slot);
 

@@ -29,7 +29,6 @@ struct Prepared {
   std::unique_ptr<Cgroup> cgroup;
   std::string memory_accounting;  // "cgroup2", "cgroup1", "rlimit"
   RlimitPlan rlimits;
-  int umask = -1;  // the child's umask; -1: the host's
 };
 
 Prepared prepare_unsafe(const Spec& spec);

@@ -43,7 +43,6 @@ struct ChildArgs {
   pid_t parent;
   int error_fd;
   const char* chdir;  // nullptr: stay
-  int umask;          // -1: the host's
 };
 
 [[noreturn]] void child_fail(int error_fd, int stage, int err) {
@@ -105,8 +104,6 @@ struct ChildArgs {
   if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) child_fail(err_fd, 6, errno);
   if (::getppid() != a.parent) _exit(127);
   if (a.chdir && ::chdir(a.chdir) != 0) child_fail(err_fd, 8, errno);
-  // The child's own: without CLONE_FS the host's umask is untouched.
-  if (a.umask >= 0) ::umask(static_cast<mode_t>(a.umask));
   ::execve(a.path, a.argv, a.envp);
   child_fail(err_fd, 7, errno);
 }
@@ -268,8 +265,7 @@ class ProcessImpl final : public Process {
                 prep_.gid,
                 ::getpid(),
                 err[1],
-                prep_.chdir.empty() ? nullptr : prep_.chdir.c_str(),
-                prep_.umask};
+                prep_.chdir.empty() ? nullptr : prep_.chdir.c_str()};
     start_ = Clock::now();
     pid_ = spawn(a);
     ::close(err[1]);

@@ -1,19 +1,26 @@
 #include "sandbox/shader_cache.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+
+#include "sandbox/chain.h"
 
 namespace glgrade::sandbox {
 namespace fs = std::filesystem;
 
 namespace {
 
-bool is_regular(const fs::path& p) {
+// Written by the writer's boxes or the host alone: owned by one of them, and its group and other
+// users may not write it. (lstat: a link is nobody's to follow.)
+bool only_writer_wrote(const fs::path& p, mode_t type) {
   struct stat st {};
-  return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+  return ::lstat(p.c_str(), &st) == 0 && (st.st_mode & S_IFMT) == type &&
+         (st.st_uid == kShaderWriterUid || st.st_uid == ::geteuid()) &&
+         (st.st_mode & (S_IWGRP | S_IWOTH)) == 0;
 }
 
 // Mesa names its folders after its build (hex); anything else is not its (and a ',' would split
@@ -34,13 +41,20 @@ bool usable(const ShaderCache& c) {
 std::vector<std::string> shader_databases(const std::string& host_dir) {
   std::vector<std::string> out;
   std::error_code ec;
+  // The folder itself is the host's, its group bits the mask of the writer's ACL entry.
+  struct stat top {};
+  if (::lstat(host_dir.c_str(), &top) != 0 || !S_ISDIR(top.st_mode) ||
+      top.st_uid != ::geteuid() || (top.st_mode & S_IWOTH))
+    return out;
   const fs::path sf = fs::path(host_dir) / "mesa_shader_cache_sf";
+  if (!only_writer_wrote(sf, S_IFDIR)) return out;
   for (auto it = fs::directory_iterator(sf, ec); !ec && it != fs::directory_iterator();
        it.increment(ec)) {
     const std::string id = it->path().filename().string();
-    if (!is_build_id(id)) continue;
+    if (!is_build_id(id) || !only_writer_wrote(it->path(), S_IFDIR)) continue;
     const fs::path db = it->path() / "llvmpipe";
-    if (is_regular(db / "foz_cache.foz") && is_regular(db / "foz_cache_idx.foz"))
+    if (only_writer_wrote(db, S_IFDIR) && only_writer_wrote(db / "foz_cache.foz", S_IFREG) &&
+        only_writer_wrote(db / "foz_cache_idx.foz", S_IFREG))
       out.push_back("mesa_shader_cache_sf/" + id + "/llvmpipe/foz_cache");
   }
   std::sort(out.begin(), out.end());
@@ -73,10 +87,6 @@ std::vector<std::string> shader_cache_environment(const ShaderCache& c) {
     list += (list.empty() ? "" : ",") + std::string("../../../../..") + kBoxShaderCache + "/" + db;
   return {std::string("MESA_SHADER_CACHE_DIR=") + kBoxShaderScratch, "MESA_DISK_CACHE_SINGLE_FILE=1",
           "MESA_DISK_CACHE_READ_ONLY_FOZ_DBS=" + list};
-}
-
-int shader_cache_umask(const ShaderCache& c) {
-  return c.mode == ShaderCache::Mode::write && usable(c) ? 0 : -1;
 }
 
 }  // namespace glgrade::sandbox

@@ -1,11 +1,15 @@
 #include "shader_db.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+
+#include "sandbox/access.h"
+#include "sandbox/chain.h"
 
 namespace glgrade::run {
 namespace fs = std::filesystem;
@@ -33,14 +37,30 @@ std::string shader_db_folder(const std::string& cache_root, std::string* why) {
     return std::string();
   };
   std::error_code ec;
-  const fs::path made = fs::path(cache_root) / "shaders" / machine_kind();
+  const fs::path shaders = fs::path(cache_root) / "shaders";
+  // Folders of the earlier scheme (<machine>/, open to every user, its files writable by all)
+  // are not read any more (sandbox::shader_databases): removed where the host may.
+  for (const fs::directory_entry& e : fs::directory_iterator(shaders, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() == 16 && n.find_first_not_of("0123456789abcdef") == std::string::npos)
+      fs::remove_all(e.path(), ec);
+  }
+  // Named after the writer too: the reference renders kept for another folder are made again
+  // once, which fills this one (harness/grade/references.cpp).
+  const fs::path made =
+      shaders / (machine_kind() + "-" + std::to_string(sandbox::kShaderWriterUid));
   fs::create_directories(made, ec);
   if (ec) return fail("cannot create " + made.string() + ": " + ec.message());
   // The folder itself, not a link on the way: the boxes' UIDs must search every real parent.
   const fs::path dir = fs::canonical(made, ec);
   if (ec) return fail("cannot resolve " + made.string() + ": " + ec.message());
-  // Mesa, in a writing box, creates its own folders in it as the slot's UID.
-  if (::chmod(dir.c_str(), 0777) != 0) return fail("cannot open " + dir.string() + " to the slots");
+  // Readable by every box; writable by the writer's (Mesa creates its folders in it as that UID)
+  // and nobody else: by an ACL entry, or, where the file system keeps none, by handing the
+  // folder to the writer (root only).
+  if (::chmod(dir.c_str(), 0755) != 0) return fail("cannot set the mode of " + dir.string());
+  if (std::string err = sandbox::open_to_uid(dir.string(), sandbox::kShaderWriterUid, true);
+      !err.empty() && ::chown(dir.c_str(), sandbox::kShaderWriterUid, -1) != 0)
+    return fail(err + "; the shader database needs ACLs or root");
   for (fs::path p = dir.parent_path(); !p.empty(); p = p.parent_path()) {
     struct stat st {};
     if (::stat(p.c_str(), &st) != 0 || !(st.st_mode & S_IXOTH))

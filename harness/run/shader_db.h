@@ -7,9 +7,10 @@
 
 namespace glgrade::run {
 
-// Makes `cache_root`/shaders/<this machine's kind>/ (writable by the slots' UIDs, which add to it
-// when writing) and returns it; "" with `why` when a box could not use it: a folder on the way
-// that other users may not search (the slots' UIDs could not reach it), or no folder at all.
+// Makes `cache_root`/shaders/<this machine's kind>-<writer UID>/ (readable by every box,
+// writable by sandbox::kShaderWriterUid's alone) and returns it; "" with `why` when a box could
+// not use it: a folder on the way that other users may not search (the slots' UIDs could not
+// reach it), a file system without ACLs under a host that is not root, or no folder at all.
 std::string shader_db_folder(const std::string& cache_root, std::string* why = nullptr);
 
 }  // namespace glgrade::run

@@ -4,13 +4,17 @@
 // writes there only the variants it had to compile, from a thread of its own, so the report
 // waits up to 3 s (real time) for a write before it says there was none.
 #include <gtest/gtest.h>
+#include <sys/acl.h>
 #include <sys/stat.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "harness.h"
 #include "run/pool.h"
 #include "run/shader_db.h"
+#include "sandbox/access.h"
+#include "sandbox/chain.h"
 #include "sandbox/shader_cache.h"
 
 namespace glgrade::testing {
@@ -106,6 +110,16 @@ TEST_F(ShaderCacheTest, AReferencesShadersAreFoundByTheNextRunWithTheSameFrames)
   EXPECT_NE(wrote.run.value("stdout", "").find("db written"), std::string::npos);
   const long written = db_bytes(db_);
   EXPECT_GT(written, 16);  // more than Fossilize's header
+  // What the writing box made is its UID's alone: no slot's box, no other user may change it.
+  int files = 0;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(db_)) {
+    struct stat st {};
+    ASSERT_EQ(::lstat(e.path().c_str(), &st), 0);
+    EXPECT_EQ(st.st_uid, sandbox::kShaderWriterUid) << e.path();
+    EXPECT_EQ(st.st_mode & (S_IWGRP | S_IWOTH), 0u) << e.path();
+    files += S_ISREG(st.st_mode);
+  }
+  EXPECT_GE(files, 2);
 
   const RunOut read = run_with(Mode::read, false);
   // Every variant came from the database: Mesa's own cache holds its header alone.
@@ -164,6 +178,47 @@ TEST(ShaderDbFolder, RefusesAFolderTheSlotsCannotReach) {
   EXPECT_NE(why.find("may not be searched"), std::string::npos) << why;
   ::chmod(root.c_str(), 0755);
   EXPECT_NE(run::shader_db_folder(root.string(), &why), "");
+  fs::remove_all(root);
+}
+
+// The folder's access ACL as libacl writes it ("user::rwx\nuser:62000:rwx\n...").
+std::string sandbox_acl_text(const std::string& path) {
+  acl_t a = acl_get_file(path.c_str(), ACL_TYPE_ACCESS);
+  if (!a) return "";
+  char* t = acl_to_text(a, nullptr);
+  std::string out = t ? t : "";
+  if (t) acl_free(t);
+  acl_free(a);
+  return out;
+}
+
+// The folder of the earlier scheme, which every user and every slot could write, is neither
+// used nor left; the new one is the host's, 0755, and its writer's by an ACL entry.
+TEST(ShaderDbFolder, AnEarlierFolderEveryoneCouldWriteIsRemovedAndTheNewOneIsTheWritersAlone) {
+  const fs::path root =
+      fs::temp_directory_path() / ("glgrade-shaders-old-" + std::to_string(::getpid()));
+  const fs::path old = root / "shaders" / "0123456789abcdef";
+  fs::create_directories(old / "mesa_shader_cache_sf" / "abc" / "llvmpipe");
+  std::ofstream(old / "mesa_shader_cache_sf" / "abc" / "llvmpipe" / "foz_cache.foz") << "x";
+  fs::permissions(old, fs::perms::all);
+  std::ofstream(root / "shaders" / "notes.txt") << "not a machine's folder\n";
+  std::string why;
+  const std::string made = run::shader_db_folder(root.string(), &why);
+  ASSERT_NE(made, "") << why;
+  EXPECT_FALSE(fs::exists(old));
+  EXPECT_TRUE(fs::exists(root / "shaders" / "notes.txt"));
+  EXPECT_NE(fs::path(made).filename().string().find(std::to_string(sandbox::kShaderWriterUid)),
+            std::string::npos);
+  struct stat st {};
+  ASSERT_EQ(::stat(made.c_str(), &st), 0);
+  EXPECT_EQ(st.st_uid, ::geteuid());
+  EXPECT_EQ(st.st_mode & S_IWOTH, 0u);
+  if (sandbox::keeps_acls(made)) {
+    const std::string acl = sandbox_acl_text(made);
+    EXPECT_NE(acl.find("user:" + std::to_string(sandbox::kShaderWriterUid) + ":rwx"),
+              std::string::npos)
+        << acl;
+  }
   fs::remove_all(root);
 }
 
