@@ -3,6 +3,7 @@
 
 #include <sys/types.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <utility>
@@ -30,6 +31,22 @@ struct Prepared {
   std::string memory_accounting;  // "cgroup2", "cgroup1", "rlimit"
   RlimitPlan rlimits;
 };
+
+// A step spawned with its descriptors: the launcher's Process and the served box (served.cpp)
+// are both built on it. The holder closes the descriptors.
+struct Started {
+  pid_t pid = -1;
+  int pidfd = -1;
+  bool reaped = false;  // the launch failed and the child was reaped (prep.setup_error says why)
+  int stdin_fd = -1;    // the write end of fd 0 when Spec::stdin_pipe
+  std::vector<int> out_fds;  // read ends, non-blocking, in the order of Spec::outputs
+  std::chrono::steady_clock::time_point start;
+};
+
+// Spawns the prepared step; on failure prep.setup_error says why. The extra_fds stay open.
+Started spawn_step(const Spec& spec, Prepared& prep);
+// SIGKILL to the step's process group, the step and every task of its cgroup.
+void kill_step(const Started& st, Cgroup* cgroup);
 
 Prepared prepare_unsafe(const Spec& spec);
 Prepared prepare_sandboxed(const Spec& spec, const Policy& policy);

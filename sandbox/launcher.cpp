@@ -153,10 +153,111 @@ std::vector<char*> c_strings(std::vector<std::string>& v) {
   return out;
 }
 
+}  // namespace
+
+Started spawn_step(const Spec& spec, Prepared& prep) {
+  Started st;
+  std::vector<int> src, dst;
+  std::vector<int> child_ends;
+  auto fail = [&](const std::string& what) {
+    prep.setup_error = what + ": " + std::strerror(errno);
+    for (int fd : child_ends) ::close(fd);
+  };
+  if (spec.outputs.size() > 48) {
+    prep.setup_error = "too many output channels";
+    return st;
+  }
+  int in[2];
+  if (spec.stdin_pipe) {
+    if (::pipe2(in, O_CLOEXEC) != 0) return fail("pipe"), st;
+    st.stdin_fd = in[1];
+    child_ends.push_back(in[0]);
+  } else {
+    in[0] = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+    if (in[0] < 0) return fail("/dev/null"), st;
+    child_ends.push_back(in[0]);
+  }
+  src.push_back(in[0]);
+  dst.push_back(0);
+  for (const Channel& ch : spec.outputs) {
+    int p[2];
+    if (::pipe2(p, O_CLOEXEC | O_NONBLOCK) != 0) return fail("pipe"), st;
+    // The child's end blocks: a program must not see EAGAIN on its stdout.
+    ::fcntl(p[1], F_SETFL, 0);
+    st.out_fds.push_back(p[0]);
+    child_ends.push_back(p[1]);
+    src.push_back(p[1]);
+    dst.push_back(ch.child_fd);
+  }
+  for (auto& [fd, target] : prep.extra_fds) {
+    src.push_back(fd);
+    dst.push_back(target);
+  }
+  int err[2];
+  if (::pipe2(err, O_CLOEXEC) != 0) return fail("pipe"), st;
+
+  auto argv = c_strings(prep.argv);
+  auto envp = c_strings(prep.env);
+  static const std::vector<int> no_fds;
+  ChildArgs a{prep.exec_path.c_str(),
+              argv.data(),
+              envp.data(),
+              src,
+              dst,
+              prep.cgroup ? &prep.cgroup->procs_fds() : &no_fds,
+              &prep.rlimits,
+              prep.switch_uid,
+              prep.uid,
+              prep.gid,
+              ::getpid(),
+              err[1],
+              prep.chdir.empty() ? nullptr : prep.chdir.c_str()};
+  st.start = Clock::now();
+  st.pid = spawn(a);
+  ::close(err[1]);
+  for (int fd : child_ends) ::close(fd);
+  if (st.pid < 0) {
+    ::close(err[0]);
+    prep.setup_error = std::string("clone: ") + std::strerror(errno);
+    return st;
+  }
+  st.pidfd = pidfd_open(st.pid);
+  int msg[2];
+  ssize_t got;
+  do got = ::read(err[0], msg, sizeof msg);
+  while (got < 0 && errno == EINTR);
+  ::close(err[0]);
+  if (got == sizeof msg) {
+    prep.setup_error = std::string("launch failed while ") + stage_name(msg[0]) + ": " +
+                       std::strerror(msg[1]);
+    int status;
+    ::waitpid(st.pid, &status, 0);
+    st.reaped = true;
+  }
+  return st;
+}
+
+void kill_step(const Started& st, Cgroup* cgroup) {
+  if (st.pid <= 0 || st.reaped) return;
+  ::kill(-st.pid, SIGKILL);
+  ::kill(st.pid, SIGKILL);
+  if (cgroup) cgroup->kill_all();
+}
+
+namespace {
+
 class ProcessImpl final : public Process {
  public:
   ProcessImpl(const Spec& spec, Prepared prep) : spec_(spec), prep_(std::move(prep)) {
-    if (prep_.setup_error.empty()) start();
+    if (prep_.setup_error.empty()) {
+      Started st = spawn_step(spec_, prep_);
+      pid_ = st.pid;
+      pidfd_ = st.pidfd;
+      reaped_ = st.reaped;
+      stdin_fd_ = st.stdin_fd;
+      out_fds_ = std::move(st.out_fds);
+      start_ = st.start;
+    }
     for (auto& [fd, target] : prep_.extra_fds) ::close(fd);
   }
   ~ProcessImpl() override {
@@ -210,91 +311,11 @@ class ProcessImpl final : public Process {
   }
 
  private:
-  void start() {
-    std::vector<int> src, dst;
-    std::vector<int> child_ends;
-    auto fail = [&](const std::string& what) {
-      prep_.setup_error = what + ": " + std::strerror(errno);
-      for (int fd : child_ends) ::close(fd);
-    };
-    if (spec_.outputs.size() > 48) {
-      prep_.setup_error = "too many output channels";
-      return;
-    }
-    int in[2];
-    if (spec_.stdin_pipe) {
-      if (::pipe2(in, O_CLOEXEC) != 0) return fail("pipe");
-      stdin_fd_ = in[1];
-      child_ends.push_back(in[0]);
-    } else {
-      in[0] = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-      if (in[0] < 0) return fail("/dev/null");
-      child_ends.push_back(in[0]);
-    }
-    src.push_back(in[0]);
-    dst.push_back(0);
-    for (const Channel& ch : spec_.outputs) {
-      int p[2];
-      if (::pipe2(p, O_CLOEXEC | O_NONBLOCK) != 0) return fail("pipe");
-      // The child's end blocks: a program must not see EAGAIN on its stdout.
-      ::fcntl(p[1], F_SETFL, 0);
-      out_fds_.push_back(p[0]);
-      child_ends.push_back(p[1]);
-      src.push_back(p[1]);
-      dst.push_back(ch.child_fd);
-    }
-    for (auto& [fd, target] : prep_.extra_fds) {
-      src.push_back(fd);
-      dst.push_back(target);
-    }
-    int err[2];
-    if (::pipe2(err, O_CLOEXEC) != 0) return fail("pipe");
-
-    auto argv = c_strings(prep_.argv);
-    auto envp = c_strings(prep_.env);
-    static const std::vector<int> no_fds;
-    ChildArgs a{prep_.exec_path.c_str(),
-                argv.data(),
-                envp.data(),
-                src,
-                dst,
-                prep_.cgroup ? &prep_.cgroup->procs_fds() : &no_fds,
-                &prep_.rlimits,
-                prep_.switch_uid,
-                prep_.uid,
-                prep_.gid,
-                ::getpid(),
-                err[1],
-                prep_.chdir.empty() ? nullptr : prep_.chdir.c_str()};
-    start_ = Clock::now();
-    pid_ = spawn(a);
-    ::close(err[1]);
-    for (int fd : child_ends) ::close(fd);
-    if (pid_ < 0) {
-      ::close(err[0]);
-      prep_.setup_error = std::string("clone: ") + std::strerror(errno);
-      return;
-    }
-    pidfd_ = pidfd_open(pid_);
-    int msg[2];
-    ssize_t got;
-    do got = ::read(err[0], msg, sizeof msg);
-    while (got < 0 && errno == EINTR);
-    ::close(err[0]);
-    if (got == sizeof msg) {
-      prep_.setup_error = std::string("launch failed while ") + stage_name(msg[0]) + ": " +
-                          std::strerror(msg[1]);
-      int status;
-      ::waitpid(pid_, &status, 0);
-      reaped_ = true;
-    }
-  }
-
   void kill_tree() {
-    if (pid_ <= 0 || reaped_) return;
-    ::kill(-pid_, SIGKILL);
-    ::kill(pid_, SIGKILL);
-    if (prep_.cgroup) prep_.cgroup->kill_all();
+    Started st;
+    st.pid = pid_;
+    st.reaped = reaped_;
+    kill_step(st, prep_.cgroup.get());
   }
 
   // Reads what is available on channel i; false at EOF.
