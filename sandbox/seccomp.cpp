@@ -74,6 +74,10 @@ std::string build(std::vector<unsigned char>* out) {
     if (!(err = add(kill, "clone", 1, &has)).empty()) return err;
   }
   if (!(err = add(SCMP_ACT_ERRNO(ENOSYS), "clone3", 0, nullptr)).empty()) return err;
+  // Objects of the box's IPC namespace outlive the processes that made them: in a served box
+  // (served.h) one step's would wait for the next. No lab uses them; refused as absent.
+  for (const char* name : {"shmget", "semget", "msgget", "mq_open"})
+    if (!(err = add(SCMP_ACT_ERRNO(ENOSYS), name, 0, nullptr)).empty()) return err;
 
   int fd = memfd_create("glgrade-seccomp", MFD_CLOEXEC);
   if (fd < 0) return std::string("memfd_create: ") + std::strerror(errno);
@@ -127,7 +131,8 @@ std::vector<std::string> seccomp_denied_calls() {
   std::vector<std::string> out(std::begin(kDenied), std::end(kDenied));
   out.insert(out.end(), {"socket (except AF_UNIX)", "socketpair (except AF_UNIX)",
                          "ioctl TIOCSTI/TIOCLINUX", "clone with CLONE_NEW* flags",
-                         "clone3 (ENOSYS, glibc falls back to clone)"});
+                         "clone3 (ENOSYS, glibc falls back to clone)",
+                         "shmget, semget, msgget, mq_open (ENOSYS)"});
   return out;
 }
 
