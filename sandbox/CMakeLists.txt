@@ -14,6 +14,7 @@ add_library(glgrade_sandbox STATIC
   rlimits.cpp
   safe_read.cpp
   seccomp.cpp
+  served.cpp
   shader_cache.cpp
   upload.cpp
   verdict.cpp

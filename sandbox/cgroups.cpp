@@ -251,6 +251,10 @@ uint64_t Cgroup::peak_memory() const {
   return s.empty() ? 0 : std::stoull(s);
 }
 
+bool Cgroup::reset_peak_memory() {
+  return !v2_ && write_file(memory_ + "/memory.max_usage_in_bytes", "0");
+}
+
 long Cgroup::oom_kills() const {
   long n = keyed_value(read_small_file(memory_ + (v2_ ? "/memory.events" : "/memory.oom_control")),
                        "oom_kill");

@@ -37,6 +37,10 @@ class Cgroup {
 
   double cpu_seconds() const;  // total of every task ever in the group; -1 if unknown
   uint64_t peak_memory() const;
+  // Starts peak_memory() again from the present usage (a served box, between its steps): v1's
+  // memory.max_usage_in_bytes takes it; v2's memory.peak only for reads of the same descriptor,
+  // so false there.
+  bool reset_peak_memory();
   long oom_kills() const;
   int peak_tasks() const;
   bool empty() const;

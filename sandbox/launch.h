@@ -12,6 +12,7 @@
 #include "sandbox/cgroups.h"
 #include "sandbox/rlimits.h"
 #include "sandbox/sandbox.h"
+#include "sandbox/verdict.h"
 
 namespace glgrade::sandbox {
 
@@ -42,6 +43,12 @@ struct Started {
   std::vector<int> out_fds;  // read ends, non-blocking, in the order of Spec::outputs
   std::chrono::steady_clock::time_point start;
 };
+
+// Appends what a channel gave under its cap; true when this is the first byte past it (the
+// channel is then marked truncated).
+bool append_capped(Output& out, const char* data, size_t n, size_t cap);
+// The result's verdict and accounting from what was observed (verdict.h's classify).
+void fill_result(const Observation& o, Result& r);
 
 // Spawns the prepared step; on failure prep.setup_error says why. The extra_fds stay open.
 Started spawn_step(const Spec& spec, Prepared& prep);

@@ -237,6 +237,25 @@ Started spawn_step(const Spec& spec, Prepared& prep) {
   return st;
 }
 
+bool append_capped(Output& out, const char* data, size_t n, size_t cap) {
+  const size_t keep = std::min(n, cap - std::min(cap, out.data.size()));
+  out.data.append(data, keep);
+  if (keep == n || out.truncated) return false;
+  out.truncated = true;
+  return true;
+}
+
+void fill_result(const Observation& o, Result& r) {
+  const Classified c = classify(o);
+  r.verdict = c.verdict;
+  r.exit_code = c.exit_code;
+  r.signal = c.signal;
+  r.detail = c.detail;
+  r.cpu_seconds = o.cpu_seconds;
+  r.wall_seconds = o.wall_seconds;
+  r.peak_memory_bytes = o.peak_memory_bytes;
+}
+
 void kill_step(const Started& st, Cgroup* cgroup) {
   if (st.pid <= 0 || st.reaped) return;
   ::kill(-st.pid, SIGKILL);
@@ -297,14 +316,7 @@ class ProcessImpl final : public Process {
     if (prep_.sandboxed && o.setup_error.empty())
       if (std::string why = check_available(); !why.empty())
         o.setup_error = "sandbox unavailable: " + why;
-    Classified c = classify(o);
-    r.verdict = c.verdict;
-    r.exit_code = c.exit_code;
-    r.signal = c.signal;
-    r.detail = c.detail;
-    r.cpu_seconds = o.cpu_seconds;
-    r.wall_seconds = o.wall_seconds;
-    r.peak_memory_bytes = o.peak_memory_bytes;
+    fill_result(o, r);
     r.outputs = std::move(outputs_);
     r.outputs.resize(spec_.outputs.size());
     return r;
@@ -324,12 +336,7 @@ class ProcessImpl final : public Process {
     for (;;) {
       ssize_t n = ::read(out_fds_[i], buf, sizeof buf);
       if (n > 0) {
-        Output& out = outputs_[i];
-        size_t cap = spec_.outputs[i].cap_bytes;
-        size_t keep = std::min(static_cast<size_t>(n), cap - std::min(cap, out.data.size()));
-        out.data.append(buf, keep);
-        if (keep < static_cast<size_t>(n) && !out.truncated) {
-          out.truncated = true;
+        if (append_capped(outputs_[i], buf, static_cast<size_t>(n), spec_.outputs[i].cap_bytes)) {
           if (o.truncated_channel < 0) o.truncated_channel = spec_.outputs[i].child_fd;
           if (!reaped_ && o.host_kill == HostKill::none) {
             o.host_kill = HostKill::output_cap;

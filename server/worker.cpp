@@ -112,7 +112,7 @@ void Workers::loop(int index) {
     // Without a folder (shader_db_ ""), the pool's runners have no cache, as the runs then ask.
     pool = std::make_unique<run::RunnerPool>(
         run::Install::from_build(), policy, limits.run, 1,
-        sandbox::ShaderCache{sandbox::ShaderCache::Mode::read, shader_db_});
+        sandbox::ShaderCache{sandbox::ShaderCache::Mode::read, shader_db_}, run::Serving::served);
     pool->refill();  // from this thread, which the runners' boxes die with
     metrics_.pool_warm += static_cast<int>(pool->waiting());
   } catch (const std::exception& e) {

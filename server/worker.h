@@ -1,7 +1,8 @@
 // Grading workers: threads that claim jobs from the store's queue, grade them with the grading
 // pipeline (harness/grade/pipeline.h) in sandboxed children, and write the grade back. Each
-// worker keeps a warm runner (run::RunnerPool) started from its own thread, which the runner's
-// box dies with. The lease of the job in hand is renewed every third of its length; a worker
+// worker keeps a served box (run::RunnerPool, Serving::served; sandbox/served.h) started from
+// its own thread, which the box dies with: its runner forks a child for each run of every grade,
+// one after the other. The lease of the job in hand is renewed every third of its length; a worker
 // that loses it (it was too slow, another took the job) throws its grade away.
 #pragma once
 

@@ -9,6 +9,7 @@ namespace glgrade::run {
 
 WarmRunner::~WarmRunner() {
   proc.reset();  // a runner that still waits is killed with its box
+  served.reset();
   if (!work.empty()) {
     std::error_code ec;
     std::filesystem::remove_all(work, ec);
@@ -16,7 +17,7 @@ WarmRunner::~WarmRunner() {
 }
 
 RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size,
-                       sandbox::ShaderCache shaders)
+                       sandbox::ShaderCache shaders, Serving serving)
     : install_(std::move(install)),
       policy_(policy),
       limits_(limits),
@@ -24,7 +25,9 @@ RunnerPool::RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits 
       shaders_(shaders.mode == sandbox::ShaderCache::Mode::write || shaders.host_dir.empty()
                    ? sandbox::ShaderCache{}
                    : std::move(shaders)),
-      size_(size) {}
+      size_(size),
+      serving_(policy.isolation == sandbox::Isolation::sandboxed ? serving
+                                                                 : Serving::one_program) {}
 
 RunnerPool::~RunnerPool() {
   {
@@ -65,18 +68,33 @@ std::unique_ptr<WarmRunner> RunnerPool::start_one() {
   }
   const View v = view_for(w->policy, w->work, install_);
   sandbox::Spec spec = runner_spec(v, w->work, install_, w->policy, limits_, shaders_);
+  if (serving_ == Serving::served) {
+    spec.argv = {v.runtime + "/glgrade-runner", "--serve", "--include", v.include};
+    w->served = sandbox::start_served(spec, w->policy);
+    return w;
+  }
   spec.argv = {v.runtime + "/glgrade-runner", "--warm", "--include", v.include};
   spec.stdin_pipe = true;
   w->proc = sandbox::start(spec, w->policy);
   return w;
 }
 
+void RunnerPool::give_back(std::unique_ptr<WarmRunner> w) {
+  if (!w || !w->served || !w->served->usable() || w->served->served() >= kMaxServed) return;
+  std::lock_guard<std::mutex> lock(mu_);
+  if (closing_ || ready_.size() >= size_) return;
+  ready_.push_back(std::move(w));
+}
+
 std::unique_ptr<WarmRunner> RunnerPool::take() {
   std::lock_guard<std::mutex> lock(mu_);
   if (ready_.empty()) return nullptr;
-  std::unique_ptr<WarmRunner> w = std::move(ready_.front());
-  ready_.pop_front();
-  return w;
+  while (!ready_.empty()) {
+    std::unique_ptr<WarmRunner> w = std::move(ready_.front());
+    ready_.pop_front();
+    if (!w->served || w->served->usable()) return w;
+  }
+  return nullptr;
 }
 
 void RunnerPool::refill() {

@@ -3,6 +3,10 @@
 // VM), the OSMesa context and tcc's first compile. A run that takes one pays only for
 // compiling and running the program. For processes that grade more than once: the service's
 // workers, and `glgrade pool` behind the command line.
+//
+// A served pool (Serving::served) keeps served boxes instead (sandbox/served.h): a runner that
+// forks a child per run, given back after each run and used again, up to kMaxServed runs. A run
+// then pays for neither the box nor the process, only for its own context and program.
 #pragma once
 
 #include <condition_variable>
@@ -15,12 +19,14 @@
 
 #include "run.h"
 #include "sandbox/sandbox.h"
+#include "sandbox/served.h"
 
 namespace glgrade::run {
 
 struct WarmRunner {
   std::string work;  // host work folder, /box to the runner; empty once a Staged owns it
-  std::unique_ptr<sandbox::Process> proc;
+  std::unique_ptr<sandbox::Process> proc;      // a runner for one program, or
+  std::unique_ptr<sandbox::ServedBox> served;  // a served box (its folder stays its own)
   sandbox::Policy policy;  // the slot it runs in
   WarmRunner() = default;
   WarmRunner(const WarmRunner&) = delete;
@@ -28,12 +34,15 @@ struct WarmRunner {
   ~WarmRunner();  // kills it if it still waits; removes the work folder unless owned elsewhere
 };
 
+enum class Serving { one_program, served };
+
 class RunnerPool {
  public:
   // `policy.slot` is the first of the slots the pool's runners rotate through.
   // `shaders`: the shader cache of every runner it starts (never write: see sandbox::ShaderCache).
+  // Serving::served only for a sandboxed policy (an unsandboxed pool keeps one-program runners).
   RunnerPool(Install install, sandbox::Policy policy, sandbox::Limits limits, size_t size,
-             sandbox::ShaderCache shaders = {});
+             sandbox::ShaderCache shaders = {}, Serving serving = Serving::one_program);
   RunnerPool(const RunnerPool&) = delete;
   RunnerPool& operator=(const RunnerPool&) = delete;
 
@@ -41,6 +50,8 @@ class RunnerPool {
 
   // A waiting runner, or null when none is ready (the run then starts its own).
   std::unique_ptr<WarmRunner> take();
+  // A served box after its run, its folder emptied: kept for the next run while it can serve.
+  void give_back(std::unique_ptr<WarmRunner> w);
   // Starts runners until `size` wait, from the calling thread, which must outlive them: a box
   // dies with the thread that started it (bwrap --die-with-parent is the thread's
   // PR_SET_PDEATHSIG).
@@ -53,6 +64,9 @@ class RunnerPool {
   const sandbox::ShaderCache& shader_cache() const { return shaders_; }
 
   static constexpr int kSlots = 8;  // slots a pool rotates through (a run holds one)
+  // Runs a served box answers before it is replaced: its server's own CPU (RLIMIT_CPU counts
+  // it, as the step's limit) and whatever a run could leave that the server does not clear.
+  static constexpr int kMaxServed = 100;
 
  private:
   std::unique_ptr<WarmRunner> start_one();
@@ -62,6 +76,7 @@ class RunnerPool {
   const sandbox::Limits limits_;
   const sandbox::ShaderCache shaders_;
   const size_t size_;
+  const Serving serving_;
   std::mutex mu_;
   std::deque<std::unique_ptr<WarmRunner>> ready_;
   int next_slot_ = 0;

@@ -84,24 +84,8 @@ json finish(json j, const sandbox::Result& r, const Results& res, const Options&
   return j;
 }
 
-// The runner of this run: the pooled one, else one started now and kept in `started`.
-sandbox::Process* runner_for(WarmRunner* warm, std::unique_ptr<sandbox::Process>* started,
-                             const Staged& st, const View& v, const Options& o) {
-  if (warm) {
-    // Started with the pool's limits; this run's may be tighter (grade: the reference's CPU).
-    warm->proc->lower_cpu_limit(o.limits.run.cpu_seconds);
-    return warm->proc.get();
-  }
-  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run, o.shader_cache);
-  spec.argv = {v.runtime + "/glgrade-runner"};
-  spec.stdin_pipe = true;
-  *started = sandbox::start(spec, o.policy);
-  return started->get();
-}
-
-// Gives the runner its program (runner/main.cpp); a pooled runner's wall clock starts now.
-void give_program(sandbox::Process* runner, bool pooled, bool tcc, const Staged& st, const View& v,
-                  const std::string& so) {
+// The runner's "program" line (runner/main.cpp) for this submission.
+std::string program_line(bool tcc, const Staged& st, const View& v, const std::string& so) {
   json p = {{"tcc", tcc},
             {"sources", st.sources},
             {"include", {v.include}},
@@ -110,21 +94,85 @@ void give_program(sandbox::Process* runner, bool pooled, bool tcc, const Staged&
             {"program", st.main_name},
             {"renames", st.renames},
             {"so", so}};
-  if (pooled) runner->restart_wall_clock();
-  send_line(*runner, "program " + p.dump() + "\n");
+  return "program " + p.dump();
 }
+
+// Who runs a run's program lines: a runner started ahead of time (for one program), a served
+// box (any number, one after the other), or a runner started for it. A served box that does
+// not answer hands the line to a runner started then, which gives the verdict it always would.
+class ProgramRunner {
+ public:
+  ProgramRunner(WarmRunner* warm, const Staged& st, const View& v, const Options& o)
+      : warm_(warm), st_(st), v_(v), o_(o) {}
+
+  // Starts a runner now when there is none, so that llvmpipe's start-up overlaps a compile.
+  void start_early() {
+    if (!warm_ && !started_) start();
+  }
+
+  sandbox::Result run(const std::string& line) {
+    if (warm_ && warm_->served) {
+      if (std::optional<sandbox::Result> r = warm_->served->serve(line, o_.limits.run)) {
+        kind_ = "served";
+        return *std::move(r);
+      }
+      warm_ = nullptr;
+    }
+    sandbox::Process* proc = nullptr;
+    if (warm_ && warm_->proc) {
+      // Started with the pool's limits; this run's may be tighter (grade: the reference's CPU).
+      warm_->proc->lower_cpu_limit(o_.limits.run.cpu_seconds);
+      warm_->proc->restart_wall_clock();  // a pooled runner's wall clock starts now
+      proc = warm_->proc.get();
+      kind_ = "pooled";
+    } else {
+      if (!started_) start();
+      proc = started_.get();
+      kind_ = "started";
+    }
+    send_line(*proc, line + "\n");
+    sandbox::Result r = proc->wait();
+    used_one_program_ = true;
+    return r;
+  }
+
+  // No program is coming (gcc's compile failed): a runner waiting for one ends.
+  void discard() {
+    sandbox::Process* proc = warm_ && warm_->proc ? warm_->proc.get() : started_.get();
+    if (!proc || used_one_program_) return;
+    proc->close_stdin();  // the runner sees EOF and leaves
+    proc->wait();
+  }
+
+  // Whether it can run another line (a served box can; a one-program runner, once used, not).
+  bool runs_again() const { return !used_one_program_; }
+  const char* kind() const { return kind_; }
+
+ private:
+  void start() {
+    sandbox::Spec spec =
+        runner_spec(v_, st_.work, o_.install, o_.policy, o_.limits.run, o_.shader_cache);
+    spec.argv = {v_.runtime + "/glgrade-runner"};
+    spec.stdin_pipe = true;
+    started_ = sandbox::start(spec, o_.policy);
+  }
+
+  WarmRunner* warm_;
+  const Staged& st_;
+  const View& v_;
+  const Options& o_;
+  std::unique_ptr<sandbox::Process> started_;
+  bool used_one_program_ = false;
+  const char* kind_ = "started";
+};
 
 // A whole run of a tcc-compiling runner: it compiles, then runs. Empty if tcc did not build the
 // program (then `why` says what tcc said, or how the runner ended before it said anything).
-// `warm`: a pooled runner to use, else one is started here.
 std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const Options& o,
-                                 WarmRunner* warm, double staging_ms,
+                                 ProgramRunner& runner, double staging_ms,
                                  std::chrono::steady_clock::time_point t0, std::string* why) {
   const auto tr = std::chrono::steady_clock::now();
-  std::unique_ptr<sandbox::Process> started;
-  sandbox::Process* proc = runner_for(warm, &started, st, v, o);
-  give_program(proc, warm != nullptr, true, st, v, "");
-  sandbox::Result r = proc->wait();
+  sandbox::Result r = runner.run(program_line(true, st, v, ""));
   const double run_ms = ms_since(tr);
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   if (!res.compile || res.compile->value("type", "") != "compiled") {
@@ -138,16 +186,16 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   }
   const double compile_ms = res.compile->value("ms", 0.0);
   j["compile"] = {{"ok", true}, {"compiler", "tcc"}, {"diagnostics", ""}, {"ms", compile_ms}};
-  j["runner"] = warm ? "pooled" : "started";
+  j["runner"] = runner.kind();
   return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
 }
 
-// gcc/g++ in the compile box, then the runner gets the .so: a pooled one, or one started here
-// before the compile so that llvmpipe's start-up overlaps it.
-json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, WarmRunner* warm,
-                  double staging_ms, std::chrono::steady_clock::time_point t0) {
-  std::unique_ptr<sandbox::Process> started;
-  sandbox::Process* proc = runner_for(warm, &started, st, v, o);
+// gcc/g++ in the compile box, then the runner gets the .so: a pooled or served one, or one
+// started here before the compile so that llvmpipe's start-up overlaps it.
+json run_with_gcc(json j, const Staged& st, const View& v, const Options& o,
+                  ProgramRunner& runner, double staging_ms,
+                  std::chrono::steady_clock::time_point t0) {
+  runner.start_early();
   const auto tc = std::chrono::steady_clock::now();
   build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
   if (!st.renames.empty()) {
@@ -166,14 +214,12 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o, War
   c["diagnostics_truncated"] = b.diagnostics_truncated;
   c["step"] = step_json(b.step);
   if (!b.ok) {
-    proc->close_stdin();  // the runner sees EOF and leaves
-    proc->wait();
+    runner.discard();
     return compile_failure(std::move(j), b, compile_ms, ms_since(t0));
   }
-  j["runner"] = warm ? "pooled" : "started";
-  give_program(proc, warm != nullptr, false, st, v, req.output);
   const auto tr = std::chrono::steady_clock::now();
-  sandbox::Result r = proc->wait();
+  sandbox::Result r = runner.run(program_line(false, st, v, req.output));
+  j["runner"] = runner.kind();
   const double run_ms = ms_since(tr);
   Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
   return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
@@ -233,8 +279,20 @@ json run(const Options& o) {
   // A pooled runner made its context, and so opened its shader cache, before it was taken.
   const bool pooled = o.pool && !scene && o.pool->shader_cache() == o.shader_cache;
   std::unique_ptr<WarmRunner> warm = pooled ? o.pool->take() : nullptr;
+  // A served box goes back to the pool when the run is over (after `st`, declared below, is
+  // gone), its folder emptied whatever happened; a folder that will not empty retires the box.
+  struct GiveBack {
+    RunnerPool* pool;
+    std::unique_ptr<WarmRunner>& w;
+    ~GiveBack() {
+      if (w && w->served && empty_work_dir(w->work)) pool->give_back(std::move(w));
+    }
+  } give_back{o.pool, warm};
   Staged st = stage(o.files, o.install.include_dir, warm ? warm->work : "");  // InputError
-  if (warm) warm->work.clear();  // the Staged owns the folder now
+  if (warm && warm->served)
+    st.owns_folder = false;  // the box's own, used again
+  else if (warm)
+    warm->work.clear();  // the Staged owns the folder now
   const double staging_ms = ms_since(t0);
   if (o.compiler == build::Compiler::tcc && !st.vrml && !st.tcc_unsuitable.empty())
     throw InputError("--compiler tcc cannot build this submission: " + st.tcc_unsuitable);
@@ -257,9 +315,13 @@ json run(const Options& o) {
   if (st.vrml) return run_vrml(std::move(j), st, v, o, staging_ms, t0);
 
   std::string tcc_said = st.tcc_unsuitable;
+  std::optional<ProgramRunner> runner;
+  runner.emplace(warm.get(), st, v, o);
   if (o.compiler != build::Compiler::gcc && st.tcc_unsuitable.empty()) {
-    if (auto done = run_with_tcc(j, st, v, o, warm.get(), staging_ms, t0, &tcc_said)) return *done;
-    warm.reset();  // it has ended: gcc's build goes to a runner of its own
+    if (auto done = run_with_tcc(j, st, v, o, *runner, staging_ms, t0, &tcc_said)) return *done;
+    // A one-program runner has ended: gcc's build goes to a runner of its own. A served box
+    // takes it too.
+    if (!runner->runs_again()) runner.emplace(nullptr, st, v, o);
     if (o.compiler == build::Compiler::tcc) {
       j["compile"] = {{"ok", false}, {"compiler", "tcc"}, {"diagnostics", tcc_said}};
       return not_run(std::move(j), "compile_error", "the program did not compile",
@@ -268,7 +330,7 @@ json run(const Options& o) {
   }
   // Why gcc builds it: recorded, so that what tcc cannot take is visible in the results.
   if (o.compiler != build::Compiler::gcc) j["compile"]["not_tcc"] = tcc_said;
-  return run_with_gcc(std::move(j), st, v, o, warm.get(), staging_ms, t0);
+  return run_with_gcc(std::move(j), st, v, o, *runner, staging_ms, t0);
 }
 
 }  // namespace glgrade::run

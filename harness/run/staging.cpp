@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <cstdlib>
@@ -47,6 +48,18 @@ bool is_name_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
 }
 
+// src/ build/ home/ tmp/, writable by the slots' UIDs (reachable only through the folder).
+bool make_subfolders(const std::string& work) {
+  bool ok = true;
+  for (const char* sub : {"src", "build", "home", "tmp"}) {
+    const std::string p = work + "/" + sub;
+    // The step runs as the slot's unprivileged UID.
+    if ((::mkdir(p.c_str(), 0777) != 0 && errno != EEXIST) || ::chmod(p.c_str(), 0777) != 0)
+      ok = false;
+  }
+  return ok;
+}
+
 }  // namespace
 
 void sweep_work_dirs_of_gone_hosts(const std::string& tmp) {
@@ -86,16 +99,34 @@ std::string make_work_dir() {
     return false;
   }();
   if (!closed) ::chmod(templ.c_str(), 0755);
-  for (const char* sub : {"src", "build", "home", "tmp"}) {
-    std::string p = templ + "/" + sub;
-    ::mkdir(p.c_str(), 0777);
-    ::chmod(p.c_str(), 0777);  // the step runs as the slot's unprivileged UID
-  }
+  make_subfolders(templ);
   return templ;
+}
+
+bool empty_work_dir(const std::string& work) {
+  // The subfolders stay (emptied): a served box's server, and so each child, works in src/.
+  auto empty = [](const std::string& dir, bool keep_subfolders) {
+    std::error_code ec;
+    bool ok = true;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+      const std::string n = e.path().filename().string();
+      std::error_code rm;
+      if (keep_subfolders && !e.is_symlink(rm) && e.is_directory(rm) &&
+          (n == "src" || n == "build" || n == "home" || n == "tmp"))
+        continue;
+      fs::remove_all(e.path(), rm);  // does not follow links
+      ok = ok && !rm;
+    }
+    return ok && !ec;
+  };
+  bool ok = empty(work, true);
+  for (const char* sub : {"src", "build", "home", "tmp"}) ok = empty(work + "/" + sub, false) && ok;
+  return make_subfolders(work) && ok;
 }
 
 Staged::Staged(Staged&& o) noexcept
     : work(std::move(o.work)),
+      owns_folder(o.owns_folder),
       names(std::move(o.names)),
       sources(std::move(o.sources)),
       main_name(std::move(o.main_name)),
@@ -142,7 +173,7 @@ nlohmann::json Staged::file_names_json() const {
 }
 
 Staged::~Staged() {
-  if (work.empty() || std::getenv("GLGRADE_KEEP_WORK")) return;
+  if (work.empty() || !owns_folder || std::getenv("GLGRADE_KEEP_WORK")) return;
   std::error_code ec;
   fs::remove_all(work, ec);  // does not follow links the program may have planted
 }

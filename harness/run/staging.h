@@ -18,6 +18,7 @@ namespace glgrade::run {
 
 struct Staged {
   std::string work;                  // host path of the work folder (removed by the destructor)
+  bool owns_folder = true;           // false: a served box's, left to its owner to empty
   std::vector<std::string> names;    // every submitted file, as named in the box
   std::vector<std::string> sources;  // the C/C++ files among them
   std::string main_name;             // the first source, or the scene for VRML
@@ -53,5 +54,9 @@ Staged stage(const std::vector<std::string>& files, const std::string& include_d
 std::string make_work_dir();
 // The removal itself, in the folder `tmp`.
 void sweep_work_dirs_of_gone_hosts(const std::string& tmp);
+
+// Everything a run put in a work folder removed, its src/ build/ home/ tmp/ made again empty:
+// a served box's folder between two runs. False when something could not be removed.
+bool empty_work_dir(const std::string& work);
 
 }  // namespace glgrade::run

@@ -117,4 +117,11 @@ std::string aux_program(const std::string& globals, const std::string& display,
          "\n  auxMainLoop(display);\n}\n";
 }
 
+std::string red_square_program() {
+  return aux_program("",
+                     "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glColor3f(1,0,0);\n"
+                     "glRectf(50, 50, 150, 150); glFlush();",
+                     "");
+}
+
 }  // namespace glgrade::testing

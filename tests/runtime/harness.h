@@ -43,6 +43,9 @@ RunOut run(const Program& p);
 // each padded to 4 bytes, B G R per texel.
 std::string bmp24(int w, int h, const std::string& rows);
 
+// patrat.c drawing a red square from (50, 50) to (150, 150) on black.
+std::string red_square_program();
+
 // The patrat.c skeleton of lab 2 with a body to fill in.
 std::string aux_program(const std::string& globals, const std::string& display,
                         const std::string& main_setup, const char* mode = "AUX_SINGLE | AUX_RGB");

@@ -12,11 +12,7 @@
 namespace glgrade::testing {
 namespace {
 
-const std::string kRed =
-    aux_program("",
-                "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT); glColor3f(1,0,0);\n"
-                "glRectf(50, 50, 150, 150); glFlush();",
-                "");
+const std::string kRed = red_square_program();
 
 run::RunnerPool make_pool(sandbox::Isolation iso, double wall_seconds = 20) {
   sandbox::Policy p;

@@ -19,6 +19,7 @@
 #include "common/read_file.h"
 #include "core/runtime.h"
 #include "load.h"
+#include "serve.h"
 #include "trace/trace.h"
 
 namespace rt = glgrade::rt;
@@ -102,8 +103,7 @@ struct Args {
 };
 
 // False when the host wrote something else or closed the pipe: a compile error, the pool closing.
-bool read_program_line(Args* a) {
-  const std::string line = read_control_line();
+bool read_program_line(const std::string& line, Args* a) {
   if (line.rfind("program ", 0) != 0) return false;
   nlohmann::json j = nlohmann::json::parse(line.substr(8), nullptr, false);
   if (!j.is_object()) return false;
@@ -149,19 +149,28 @@ glgrade::runner::Loaded compile_here(const Args& a) {
 
 }  // namespace
 
-// glgrade-runner [--warm --include DIR]: --warm for a pooled runner, which also compiles the
-// prefix header once while it waits.
+// glgrade-runner [--warm|--serve --include DIR]: --warm for a pooled runner, which also
+// compiles the prefix header once while it waits; --serve for a served box's server
+// (serve.h), whose children make their context after the fork, each its own.
 int main(int argc, char** argv) {
   // Line-buffered before anything can print (constructors run at dlopen): what the program
   // printed survives a crash, as it would on a console.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  const bool pooled = argc == 4 && !std::strcmp(argv[2], "--include") &&
+                      (!std::strcmp(argv[1], "--warm") || !std::strcmp(argv[1], "--serve"));
+  const bool served = pooled && !std::strcmp(argv[1], "--serve");
+  if (pooled) glgrade::runner::warm_up_tcc({argv[3]});
+  std::string line;
+  if (served) {
+    line = glgrade::runner::serve_runs();
+    g_mark = real_ms();
+  }
   // Everything that does not depend on the program.
   rt::warm_up();
-  if (argc == 4 && !std::strcmp(argv[1], "--warm") && !std::strcmp(argv[2], "--include"))
-    glgrade::runner::warm_up_tcc({argv[3]});
   phase("warm_up");
+  if (!served) line = read_control_line();
   Args args;
-  if (!read_program_line(&args)) return 0;
+  if (!read_program_line(line, &args)) return 0;
   phase("waiting_for_program");
   if (!load_script(args)) return 70;
   glgrade::runner::Loaded loaded;
