@@ -27,8 +27,11 @@ std::string write_png(const std::string& path, int w, int h, const std::vector<u
     return "libpng failed writing " + path;
   }
   png_init_io(png, f.get());
-  // Fast compression: captures are written on every run, and their size hardly matters.
+  // Fast compression: captures are written on every run, and their size hardly matters. One
+  // filter instead of libpng's adaptive choice among all five per row: half the time (a 600x450
+  // lab frame 9.2 -> 4.5 ms here), the same size.
   png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8,
                PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
