@@ -37,6 +37,7 @@ RunnerPool::~RunnerPool() {
   wake_.notify_all();
   if (filler_.joinable()) filler_.join();
   ready_.clear();  // kills the waiting runners, removes their folders
+  ready_vrml_.clear();
 }
 
 void RunnerPool::refill_async() {
@@ -57,8 +58,9 @@ void RunnerPool::refill_async() {
   wake_.notify_all();
 }
 
-std::unique_ptr<WarmRunner> RunnerPool::start_one() {
+std::unique_ptr<WarmRunner> RunnerPool::start_one(bool vrml) {
   auto w = std::make_unique<WarmRunner>();
+  w->vrml = vrml;
   w->work = make_work_dir();
   w->policy = policy_;
   {
@@ -68,6 +70,11 @@ std::unique_ptr<WarmRunner> RunnerPool::start_one() {
   }
   const View v = view_for(w->policy, w->work, install_);
   sandbox::Spec spec = runner_spec(v, w->work, install_, w->policy, limits_, shaders_);
+  if (vrml) {
+    spec.argv = {v.vrml, "--serve"};
+    w->served = sandbox::start_served(spec, w->policy);
+    return w;
+  }
   if (serving_ == Serving::served) {
     spec.argv = {v.runtime + "/glgrade-runner", "--serve", "--include", v.include};
     w->served = sandbox::start_served(spec, w->policy);
@@ -82,30 +89,45 @@ std::unique_ptr<WarmRunner> RunnerPool::start_one() {
 void RunnerPool::give_back(std::unique_ptr<WarmRunner> w) {
   if (!w || !w->served || !w->served->usable() || w->served->served() >= kMaxServed) return;
   std::lock_guard<std::mutex> lock(mu_);
-  if (closing_ || ready_.size() >= size_) return;
-  ready_.push_back(std::move(w));
+  auto& q = w->vrml ? ready_vrml_ : ready_;
+  if (closing_ || q.size() >= size_) return;
+  q.push_back(std::move(w));
 }
 
-std::unique_ptr<WarmRunner> RunnerPool::take() {
-  std::lock_guard<std::mutex> lock(mu_);
-  if (ready_.empty()) return nullptr;
-  while (!ready_.empty()) {
-    std::unique_ptr<WarmRunner> w = std::move(ready_.front());
-    ready_.pop_front();
+std::unique_ptr<WarmRunner> RunnerPool::first_usable(std::deque<std::unique_ptr<WarmRunner>>& q) {
+  while (!q.empty()) {
+    std::unique_ptr<WarmRunner> w = std::move(q.front());
+    q.pop_front();
     if (!w->served || w->served->usable()) return w;
   }
   return nullptr;
 }
 
+std::unique_ptr<WarmRunner> RunnerPool::take() {
+  std::lock_guard<std::mutex> lock(mu_);
+  return first_usable(ready_);
+}
+
+std::unique_ptr<WarmRunner> RunnerPool::take_vrml() {
+  std::lock_guard<std::mutex> lock(mu_);
+  if (serving_ != Serving::served || install_.vrml_renderer.empty()) return nullptr;
+  vrml_wanted_ = true;  // from the first scene on, the refills keep one
+  return first_usable(ready_vrml_);
+}
+
 void RunnerPool::refill() {
   for (;;) {
+    bool vrml = false;
     {
       std::lock_guard<std::mutex> lock(mu_);
-      if (ready_.size() >= size_) return;
+      if (ready_.size() >= size_) {
+        if (!vrml_wanted_ || ready_vrml_.size() >= size_) return;
+        vrml = true;
+      }
     }
-    std::unique_ptr<WarmRunner> w = start_one();
+    std::unique_ptr<WarmRunner> w = start_one(vrml);
     std::lock_guard<std::mutex> lock(mu_);
-    ready_.push_back(std::move(w));
+    (vrml ? ready_vrml_ : ready_).push_back(std::move(w));
   }
 }
 

@@ -6,7 +6,8 @@
 //
 // A served pool (Serving::served) keeps served boxes instead (sandbox/served.h): a runner that
 // forks a child per run, given back after each run and used again, up to kMaxServed runs. A run
-// then pays for neither the box nor the process, only for its own context and program.
+// then pays for neither the box nor the process, only for its own context and program. It keeps
+// a served box of glgrade-vrml beside them, for lab 1's scenes.
 #pragma once
 
 #include <condition_variable>
@@ -28,6 +29,7 @@ struct WarmRunner {
   std::unique_ptr<sandbox::Process> proc;      // a runner for one program, or
   std::unique_ptr<sandbox::ServedBox> served;  // a served box (its folder stays its own)
   sandbox::Policy policy;  // the slot it runs in
+  bool vrml = false;       // a served box of glgrade-vrml (lab 1's scenes), not of the runner
   WarmRunner() = default;
   WarmRunner(const WarmRunner&) = delete;
   WarmRunner& operator=(const WarmRunner&) = delete;
@@ -50,6 +52,9 @@ class RunnerPool {
 
   // A waiting runner, or null when none is ready (the run then starts its own).
   std::unique_ptr<WarmRunner> take();
+  // The served box of glgrade-vrml, or null (none ready, or not a served pool). A pool starts
+  // one only after the first scene asked for it: most workers' grades have none.
+  std::unique_ptr<WarmRunner> take_vrml();
   // A served box after its run, its folder emptied: kept for the next run while it can serve.
   void give_back(std::unique_ptr<WarmRunner> w);
   // Starts runners until `size` wait, from the calling thread, which must outlive them: a box
@@ -69,7 +74,8 @@ class RunnerPool {
   static constexpr int kMaxServed = 100;
 
  private:
-  std::unique_ptr<WarmRunner> start_one();
+  std::unique_ptr<WarmRunner> start_one(bool vrml);
+  static std::unique_ptr<WarmRunner> first_usable(std::deque<std::unique_ptr<WarmRunner>>& q);
 
   const Install install_;
   const sandbox::Policy policy_;
@@ -78,10 +84,10 @@ class RunnerPool {
   const size_t size_;
   const Serving serving_;
   std::mutex mu_;
-  std::deque<std::unique_ptr<WarmRunner>> ready_;
+  std::deque<std::unique_ptr<WarmRunner>> ready_, ready_vrml_;
   int next_slot_ = 0;
   std::condition_variable wake_;
-  bool refill_wanted_ = false, closing_ = false;
+  bool refill_wanted_ = false, closing_ = false, vrml_wanted_ = false;
   std::thread filler_;  // started by the first refill_async()
 };
 

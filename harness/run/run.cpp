@@ -225,15 +225,26 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o,
   return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
 }
 
-json run_vrml(json j, const Staged& st, const View& v, const Options& o, double staging_ms,
-              std::chrono::steady_clock::time_point t0) {
-  sandbox::Spec spec = runner_spec(v, st.work, o.install, o.policy, o.limits.run, o.shader_cache);
-  spec.argv = {v.vrml, "--script", v.box + "/script.json", st.main_name};
+// glgrade-vrml: in the pool's served box when there is one, else in a box of its own (also when
+// the served box did not answer).
+json run_vrml(json j, const Staged& st, const View& v, const Options& o, WarmRunner* served,
+              double staging_ms, std::chrono::steady_clock::time_point t0) {
   const auto tr = std::chrono::steady_clock::now();
-  sandbox::Result r = sandbox::run(spec, o.policy);
+  std::optional<sandbox::Result> r;
+  if (served && served->served) {
+    const json request = {{"script", v.box + "/script.json"}, {"scene", st.main_name}};
+    r = served->served->serve("vrml " + request.dump(), o.limits.run);
+  }
+  j["runner"] = r ? "served" : "started";
+  if (!r) {
+    sandbox::Spec spec =
+        runner_spec(v, st.work, o.install, o.policy, o.limits.run, o.shader_cache);
+    spec.argv = {v.vrml, "--script", v.box + "/script.json", st.main_name};
+    r = sandbox::run(spec, o.policy);
+  }
   const double run_ms = ms_since(tr);
-  Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
-  return finish(std::move(j), r, res, o, staging_ms, 0.0, run_ms, t0);
+  Results res = parse_results(r->outputs.size() > 2 ? r->outputs[2].data : "");
+  return finish(std::move(j), *r, res, o, staging_ms, 0.0, run_ms, t0);
 }
 
 // The output folder, made (with its parents) and tried with a file, before anything runs: one
@@ -276,9 +287,11 @@ json run(const Options& o) {
   const bool scene = std::any_of(o.files.begin(), o.files.end(),
                                  [](const std::string& f) { return build::extension(f) == "wrl"; });
   prepare_out_dir(o.out_dir);  // InputError
-  // A pooled runner made its context, and so opened its shader cache, before it was taken.
-  const bool pooled = o.pool && !scene && o.pool->shader_cache() == o.shader_cache;
-  std::unique_ptr<WarmRunner> warm = pooled ? o.pool->take() : nullptr;
+  // A pooled runner made its context, and so opened its shader cache, before it was taken; a
+  // served box's environment names the cache its children will open.
+  const bool pooled = o.pool && o.pool->shader_cache() == o.shader_cache;
+  std::unique_ptr<WarmRunner> warm =
+      !pooled ? nullptr : scene ? o.pool->take_vrml() : o.pool->take();
   // A served box goes back to the pool when the run is over (after `st`, declared below, is
   // gone), its folder emptied whatever happened; a folder that will not empty retires the box.
   struct GiveBack {
@@ -312,7 +325,8 @@ json run(const Options& o) {
     s << script::to_json(o.script).dump();
   }
   const View v = view_for(o.policy, st.work, o.install);
-  if (st.vrml) return run_vrml(std::move(j), st, v, o, staging_ms, t0);
+  // `warm` is of the renderer the files ask for: stage() takes a scene as `scene` does.
+  if (st.vrml) return run_vrml(std::move(j), st, v, o, warm.get(), staging_ms, t0);
 
   std::string tcc_said = st.tcc_unsuitable;
   std::optional<ProgramRunner> runner;

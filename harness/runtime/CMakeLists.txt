@@ -39,8 +39,7 @@ set_target_properties(glgrade_runtime PROPERTIES
 # libtcc1.a and headers come from the tcc package, found at run time under /usr.
 find_library(GLGRADE_LIBTCC NAMES libtcc.a tcc REQUIRED)
 find_path(GLGRADE_LIBTCC_INCLUDE libtcc.h REQUIRED)
-add_executable(glgrade-runner runner/main.cpp runner/load_so.cpp runner/load_tcc.cpp
-               runner/serve.cpp)
+add_executable(glgrade-runner runner/main.cpp runner/load_so.cpp runner/load_tcc.cpp)
 target_include_directories(glgrade-runner PRIVATE ${GLGRADE_LIBTCC_INCLUDE})
 target_link_libraries(glgrade-runner PRIVATE glgrade_runtime glgrade_common ${GLGRADE_LIBTCC} ${CMAKE_DL_LIBS})
 set_target_properties(glgrade-runner PROPERTIES

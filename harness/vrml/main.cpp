@@ -1,12 +1,16 @@
 // glgrade-vrml [--script SCRIPT.json] SCENE.wrl
+// glgrade-vrml --serve: a served box's server (common/box_server.h); each request line is
+//   vrml {"script": SCRIPT.json, "scene": SCENE.wrl}, rendered in a child of its own.
 //
 // Run by the host (harness/run) in a sandboxed child, cwd = the submission folder. Everything it
 // reports goes out on fd 3 (harness/protocol/channel.h); stderr is only for a person running it
 // by hand.
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "common/box_server.h"
 #include "common/mesa_cache.h"
 #include "common/read_file.h"
 #include "player.h"
@@ -31,6 +35,16 @@ int grader_fault(const std::string& message) {
 
 int main(int argc, char** argv) {
   std::string scene, script_path;
+  if (argc == 2 && std::string(argv[1]) == "--serve") {
+    const std::string line = glgrade::serve_runs();  // returns in a child, with its request
+    const nlohmann::json j = line.rfind("vrml ", 0) == 0
+                                 ? nlohmann::json::parse(line.substr(5), nullptr, false)
+                                 : nlohmann::json();
+    if (!j.is_object()) return grader_fault("the host sent a bad request: " + line);
+    scene = j.value("scene", "");
+    script_path = j.value("script", "");
+    argc = 1;  // nothing more to parse
+  }
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--script" && i + 1 < argc) {

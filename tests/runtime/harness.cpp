@@ -75,6 +75,7 @@ RunOut run(const Program& p) {
   o.out_dir = dir + "/out";
   o.compiler = p.compiler;
   o.pool = p.pool;
+  if (p.wall_seconds > 0) o.limits.run.wall_seconds = p.wall_seconds;
   o.shader_cache = p.shader_cache;
   o.policy.isolation =
       p.sandboxed ? sandbox::Isolation::sandboxed : sandbox::Isolation::unsafe_none;

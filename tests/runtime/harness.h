@@ -35,6 +35,7 @@ struct Program {
   build::Compiler compiler = build::Compiler::automatic;
   run::RunnerPool* pool = nullptr;
   sandbox::ShaderCache shader_cache;
+  double wall_seconds = 0;  // the run's wall limit; 0: StepLimits' own
 };
 
 RunOut run(const Program& p);

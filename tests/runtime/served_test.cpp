@@ -258,8 +258,22 @@ int main(void) { for (;;) { char* p = malloc(16 << 20); if (!p) return 3; memset
   EXPECT_EQ(looped.run.value("runner", ""), "served");
   RunOut flooded = served_run(pool, {{"flood.c", flood}});
   EXPECT_EQ(flooded.run["verdict"], "output_limit") << flooded.run.dump(1);
-  RunOut hogged = served_run(pool, {{"hog.c", hog}});
+  // Touching 512 MiB takes more than a second of page faults on a busy machine: its own pool.
+  run::RunnerPool roomy = served_pool(5.0);
+  RunOut hogged = served_run(roomy, {{"hog.c", hog}});
   EXPECT_EQ(hogged.run["verdict"], "memory_limit") << hogged.run.dump(1);
+  EXPECT_EQ(hogged.run.value("runner", ""), "served");
+  // Blocked on a pipe nobody writes: no CPU, only wall time (sleep() is the virtual clock's).
+  const char* sleeper =
+      "#include <unistd.h>\nint main(void) { int p[2]; char c; pipe(p); read(p[0], &c, 1); return 0; }\n";
+  pool.refill();
+  Program slow{{{"sleep.c", sleeper}}, nullptr, true};
+  slow.pool = &pool;
+  slow.wall_seconds = 1.0;
+  RunOut slept = run(slow);
+  EXPECT_EQ(slept.run["verdict"], "time_limit") << slept.run.dump(1);
+  EXPECT_EQ(slept.run.value("runner", ""), "served");
+  EXPECT_NE(slept.run.value("verdict_detail", "").find("wall time"), std::string::npos);
   RunOut fine = served_run(pool, {{"patrat.c", kRed}});
   EXPECT_EQ(fine.run["verdict"], "ok") << fine.run.dump(1);
   EXPECT_EQ(fine.run.value("runner", ""), "served");
@@ -278,6 +292,27 @@ int main(void) { char b[64] = {0}; FILE* f = fopen("data.txt", "r"); if (!f) { p
   EXPECT_EQ(two.run.value("stdout", ""), "two\n") << two.run.dump(1);
   EXPECT_EQ(none.run.value("stdout", ""), "no file\n") << none.run.dump(1);
   EXPECT_EQ(box_runs(pool), 3);
+}
+
+// Lab 1's scenes: a served box of glgrade-vrml, started once the first scene asked for one.
+TEST(Served, ScenesRenderAsInABoxOfTheirOwn) {
+  run::RunnerPool pool = served_pool();
+  const std::string scene =
+      "#VRML V2.0 utf8\nShape { appearance Appearance { material Material { diffuseColor 1 0 0 } }"
+      " geometry Box {} }\n";
+  RunOut classic = run(Program{{{"cub.wrl", scene}}, nullptr, true});
+  RunOut first = served_run(pool, {{"cub.wrl", scene}});  // none yet: a box of its own
+  RunOut second = served_run(pool, {{"cub.wrl", scene}});
+  RunOut third = served_run(pool, {{"cub.wrl", scene}});
+  EXPECT_EQ(first.run.value("runner", ""), "started");
+  for (const RunOut* r : {&second, &third}) {
+    EXPECT_EQ(r->run.value("runner", ""), "served") << r->run.dump(1);
+    EXPECT_EQ(r->run["verdict"], "ok") << r->run.dump(1);
+    EXPECT_EQ(r->run["captures"], classic.run["captures"]);
+  }
+  std::unique_ptr<run::WarmRunner> w = pool.take_vrml();
+  ASSERT_TRUE(w && w->served);
+  EXPECT_EQ(w->served->served(), 2);
 }
 
 }  // namespace

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
+#include "common/box_server.h"
 #include "common/mesa_cache.h"
 #include "common/read_file.h"
 #include "core/runtime.h"
 #include "load.h"
-#include "serve.h"
 #include "trace/trace.h"
 
 namespace rt = glgrade::rt;
@@ -151,7 +151,7 @@ glgrade::runner::Loaded compile_here(const Args& a) {
 
 // glgrade-runner [--warm|--serve --include DIR]: --warm for a pooled runner, which also
 // compiles the prefix header once while it waits; --serve for a served box's server
-// (serve.h), whose children make their context after the fork, each its own.
+// (common/box_server.h), whose children make their context after the fork, each its own.
 int main(int argc, char** argv) {
   // Line-buffered before anything can print (constructors run at dlopen): what the program
   // printed survives a crash, as it would on a console.
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
   if (pooled) glgrade::runner::warm_up_tcc({argv[3]});
   std::string line;
   if (served) {
-    line = glgrade::runner::serve_runs();
+    line = glgrade::serve_runs();
     g_mark = real_ms();
   }
   // Everything that does not depend on the program.

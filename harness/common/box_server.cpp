@@ -1,7 +1,7 @@
-// The runner as a served box's server (sandbox/served.h): it has loaded every library and warmed
-// tcc, and forks one child per request line; the child runs the program as a runner started
-// for it would (main.cpp). Between children it makes the box as it was: every other process
-// killed and reaped, /tmp and /dev/shm emptied.
+// A served box's server (sandbox/served.h): its process has loaded every library (and, for the
+// runner, warmed tcc), and forks one child per request line; the child goes on as a process
+// started for that request would. Between children it makes the box as it was: every other
+// process killed and reaped, /tmp and /dev/shm emptied.
 #include <dirent.h>
 #include <fcntl.h>
 #include <ftw.h>
@@ -19,9 +19,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "serve.h"
+#include "box_server.h"
 
-namespace glgrade::runner {
+namespace glgrade {
 namespace {
 
 constexpr int kStatusFd = 4;  // sandbox::kServedStatusFd
@@ -180,4 +180,4 @@ std::string serve_runs() {
   }
 }
 
-}  // namespace glgrade::runner
+}  // namespace glgrade
