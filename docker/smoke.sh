@@ -72,6 +72,12 @@ case "$boxed" in
   *UNSAFE*|*rlimit*) fail "the run was not boxed with cgroups: (isolation, accounting) = $boxed" ;;
 esac
 curl -sf "$B/api/v1/submissions/$id/feedback?lang=en" "${auth[@]}" | grep -q . || fail "no feedback"
+runner=$(json 'd.get("runner")' <<<"$run")
+# Work folders closed by ACL entries and the shader database writable by its writer alone need
+# the container's /tmp and the data volume to keep ACLs; the workers say so when they do not.
+said=$(for svc in worker-1 worker-2; do podman logs "${project}_${svc}_1" 2>&1; done |
+       grep -E 'keeps no ACLs|no shader cache' || true)
+[ -z "$said" ] || fail "a worker runs with open work folders or without its shader cache: $said"
 
 # The service runs as the user glgrade with CAP_SETUID, CAP_SETGID and CAP_KILL only (0xe0).
 for svc in api worker-1; do
@@ -83,8 +89,8 @@ for svc in api worker-1; do
     fail "$svc runs as uid $uid with CapEff $capeff, CapBnd $capbnd (expected non-root, e0, e0)"
 done
 
-printf 'smoke: OK  submission %s: (score, max, verdict) = %s; run (isolation, accounting) = %s\n' \
-  "$id" "$score" "$boxed"
+printf 'smoke: OK  submission %s: (score, max, verdict) = %s; run (isolation, accounting) = %s, runner %s\n' \
+  "$id" "$score" "$boxed" "$runner"
 printf 'smoke: api and worker-1 run as uid %s with CapEff=CapBnd=%s (SETUID, SETGID, KILL)\n' "$uid" "$capeff"
 printf 'smoke: up -> API answering %.1f s; submitted -> graded %.1f s\n' \
   "$(awk "BEGIN{print $t_ready - $t_up}")" "$(awk "BEGIN{print $t_graded - $t_sub}")"
