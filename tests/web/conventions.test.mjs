@@ -68,6 +68,22 @@ after(async () => {
 });
 
 // Presses Tab until `want` says the focused element is the one, like a person would.
+// Space on the focused file input opens the chooser. Under a loaded machine (the whole suite on
+// two cores) Chromium has let a key press go by before the page took it (a 30 s timeout in one
+// run of many): the press is made again, the focus still on the input, a few times.
+async function chooseByKeyboard(page) {
+  for (let i = 0; ; i++) {
+    try {
+      const [chooser] = await Promise.all([page.waitForEvent('filechooser', { timeout: 5000 }),
+        page.keyboard.press('Space')]);
+      return chooser;
+    } catch (e) {
+      if (i === 4) throw e;
+      assert.equal(await page.evaluate(() => document.activeElement.type), 'file');
+    }
+  }
+}
+
 async function tabTo(page, want, max = 80) {
   for (let i = 0; i < max; i++) {
     await page.keyboard.press('Tab');
@@ -98,7 +114,7 @@ test('a student logs in, hands in and reads the result with the keyboard alone',
   await page.keyboard.press('Enter');
   await page.locator('#page-title', { hasText: 'Pătratul' }).waitFor();
   await tabTo(page, (f) => f.tag === 'INPUT' && f.type === 'file');
-  const [chooser] = await Promise.all([page.waitForEvent('filechooser'), page.keyboard.press('Space')]);
+  const chooser = await chooseByKeyboard(page);
   await chooser.setFiles(lab('app1_patrat.c'));
   await tabTo(page, (f) => f.tag === 'BUTTON' && f.text === 'Trimite');
   await page.keyboard.press('Enter');
