@@ -29,16 +29,21 @@ constexpr int kStatusFd = 4;  // sandbox::kServedStatusFd
 // worth cleaning: it is reported unclean and the host starts another.
 constexpr long kMaxEntries = 20000;
 
-std::string read_line(int fd) {
-  std::string line;
-  char c;
-  while (line.size() < (64 << 10)) {
+// A request names a student's files (and their definitions that collide with the C library's):
+// read into this one buffer, never the heap, and wiped once the child has its copy, so that the
+// next student's child, which gets a copy of this process's memory, finds none of it.
+char g_request[64 << 10];
+
+size_t read_request(int fd) {
+  size_t len = 0;
+  while (len < sizeof g_request) {
+    char c;
     ssize_t n = ::read(fd, &c, 1);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0 || c == '\n') break;
-    line += c;
+    g_request[len++] = c;
   }
-  return line;
+  return len;
 }
 
 // Whether any process but the box's init and this one is left (zombies included).
@@ -147,10 +152,11 @@ std::string serve_runs() {
   if (::stat("/tmp/home", &st) == 0) f.home = st.st_mode & 07777;
   if (::stat("/dev/shm", &st) == 0) f.shm = st.st_mode & 07777;
   for (;;) {
-    std::string line = read_line(0);
-    if (line.empty()) std::exit(0);  // the host closed the box's requests
+    const size_t len = read_request(0);
+    if (len == 0) std::exit(0);  // the host closed the box's requests
     const pid_t child = ::fork();
     if (child < 0) {
+      explicit_bzero(g_request, len);
       report({{"exited", false}, {"signal", SIGKILL}, {"clean", false}, {"error", "fork"}});
       continue;
     }
@@ -162,8 +168,9 @@ std::string serve_runs() {
       const int null = ::open("/dev/null", O_RDONLY);
       if (null < 0 || ::dup2(null, 0) < 0) std::_Exit(70);
       ::syscall(SYS_close_range, 4u, ~0u, 0);  // the status channel, and null
-      return line;
+      return std::string(g_request, len);
     }
+    explicit_bzero(g_request, len);
     int status = 0;
     rusage ru{};
     while (::wait4(child, &status, 0, &ru) < 0 && errno == EINTR) {

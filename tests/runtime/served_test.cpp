@@ -315,5 +315,40 @@ TEST(Served, ScenesRenderAsInABoxOfTheirOwn) {
   EXPECT_EQ(w->served->served(), 2);
 }
 
+// The server read the last student's request (their file names) before it forked this child:
+// none of it may be left in the memory the next child gets a copy of.
+TEST(Served, TheNextChildFindsNothingOfTheLastRequestInItsMemory) {
+  run::RunnerPool pool = served_pool();
+  // A long name, so that the next request, shorter, cannot simply cover it.
+  RunOut first = served_run(
+      pool, {{"zq_first_students_own_name_long_enough_to_outlast_a_shorter_request.c", kRed}});
+  ASSERT_EQ(first.run["verdict"], "ok") << first.run.dump(1);
+  const char* scan = R"(
+#include <stdio.h>
+#include <string.h>
+int main(void) {
+  /* The name, made at run time (the literal would be found in this program's own data). */
+  char needle[64]; const char* parts[] = {"zq_fi", "rst_stu", "dents"};
+  needle[0] = 0; for (int i = 0; i < 3; i++) strcat(needle, parts[i]);
+  FILE* maps = fopen("/proc/self/maps", "r"); char line[512]; int found = 0, regions = 0;
+  while (fgets(line, sizeof line, maps)) {
+    unsigned long a, b; char perms[8];
+    if (sscanf(line, "%lx-%lx %7s", &a, &b, perms) != 3 || perms[0] != 'r' || strstr(line, "[vvar")) continue;
+    regions++;
+    for (const char* p = (const char*)a; p + strlen(needle) <= (const char*)b; p++) {
+      p = memchr(p, 'z', (const char*)b - p);
+      if (!p || p + strlen(needle) > (const char*)b) break;
+      if (p != needle && memcmp(p, needle, strlen(needle)) == 0) found++;
+    }
+  }
+  printf("regions %d found %d\n", regions > 10, found);
+  return 0;
+}
+)";
+  RunOut second = served_run(pool, {{"scan.c", scan}});
+  EXPECT_EQ(box_runs(pool), 2);
+  EXPECT_EQ(second.run.value("stdout", ""), "regions 1 found 0\n") << second.run.dump(1);
+}
+
 }  // namespace
 }  // namespace glgrade::testing
