@@ -31,7 +31,8 @@ constexpr long kMaxEntries = 20000;
 
 // A request names a student's files (and their definitions that collide with the C library's):
 // read into this one buffer, never the heap, and wiped once the child has its copy, so that the
-// next student's child, which gets a copy of this process's memory, finds none of it.
+// next student's child, which gets a copy of this process's memory, finds none of it. Nothing
+// else of a run comes into this process (remove_files).
 char g_request[64 << 10];
 
 size_t read_request(int fd) {
@@ -120,12 +121,26 @@ struct BoxFolders {
   mode_t tmp = 01777, home = 0755, shm = 01777;
 };
 
+// The files go in a child of this process: their names (a run's to choose: a message for the
+// next run) then pass through that child's memory, never this one's, which the next run copies.
+bool remove_files(const BoxFolders& f) {
+  const pid_t cleaner = ::fork();
+  if (cleaner < 0) return false;
+  if (cleaner == 0) {
+    bool ok = empty_folder("/tmp", f.tmp);
+    ok = ::mkdir("/tmp/home", f.home) == 0 && ok;
+    ok = empty_folder("/dev/shm", f.shm) && ok;
+    std::_Exit(ok ? 0 : 1);
+  }
+  int status = 0;
+  while (::waitpid(cleaner, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 bool make_box_clean(pid_t self, const BoxFolders& f) {
-  bool ok = kill_the_rest(self);
-  ok = empty_folder("/tmp", f.tmp) && ok;
-  ok = ::mkdir("/tmp/home", f.home) == 0 && ok;
-  ok = empty_folder("/dev/shm", f.shm) && ok;
-  return ok;
+  const bool killed = kill_the_rest(self);  // /proc's names are pids: nothing of the run's
+  return remove_files(f) && killed;
 }
 
 void report(const nlohmann::json& j) {

@@ -315,13 +315,26 @@ TEST(Served, ScenesRenderAsInABoxOfTheirOwn) {
   EXPECT_EQ(w->served->served(), 2);
 }
 
-// The server read the last student's request (their file names) before it forked this child:
-// none of it may be left in the memory the next child gets a copy of.
-TEST(Served, TheNextChildFindsNothingOfTheLastRequestInItsMemory) {
+// The server read the last student's request (their file names) and removed the files their
+// program left (names it chose: a message) before it forked this child: none of it may be left
+// in the memory the next child gets a copy of.
+TEST(Served, TheNextChildFindsNothingOfTheLastRunInItsMemory) {
   run::RunnerPool pool = served_pool();
+  const char* leave = R"(
+#include <stdio.h>
+int main(void) {
+  char name[128];
+  for (int i = 0; i < 300; i++) {
+    snprintf(name, sizeof name, "/tmp/zq_first_students_message_for_the_next_program_%d", i);
+    FILE* f = fopen(name, "w");
+    if (f) fclose(f);
+  }
+  return 0;
+}
+)";
   // A long name, so that the next request, shorter, cannot simply cover it.
   RunOut first = served_run(
-      pool, {{"zq_first_students_own_name_long_enough_to_outlast_a_shorter_request.c", kRed}});
+      pool, {{"zq_first_students_own_name_long_enough_to_outlast_a_shorter_request.c", leave}});
   ASSERT_EQ(first.run["verdict"], "ok") << first.run.dump(1);
   const char* scan = R"(
 #include <stdio.h>
