@@ -95,13 +95,15 @@ TEST(Served, AProcessOneRunLeftIsGoneBeforeTheNextRuns) {
 #include <stdio.h>
 #include <unistd.h>
 int main(void) {
-  if (fork() == 0) { setsid(); if (fork() == 0) { for (;;) { write(1, "still here\n", 11); sleep(1); } } _exit(0); }
+  /* A daemon that waits for ever, quietly (sleep() is the virtual clock's: it would spin). */
+  if (fork() == 0) { setsid(); if (fork() == 0) { int p[2]; char c; pipe(p); read(p[0], &c, 1); } _exit(0); }
   printf("left one\n");
   return 0;
 }
 )";
   RunOut first = served_run(pool, {{"daemon.c", daemon}});
   EXPECT_EQ(first.run.value("runner", ""), "served");
+  EXPECT_EQ(first.run["verdict"], "ok") << first.run.dump(1);
   EXPECT_NE(first.run.value("stdout", "").find("left one"), std::string::npos) << first.run.dump(1);
   RunOut second = served_run(pool, {{"list.c", kListOthers}});
   EXPECT_EQ(box_runs(pool), 2);
@@ -150,16 +152,19 @@ int main(void) { list("/tmp"); list("/tmp/home"); list("/dev/shm"); printf("end\
 TEST(Served, WhatOneRunPrintsIsNotTheNextsOutput) {
   run::RunnerPool pool = served_pool();
   const char* chatty = R"(
+#include <poll.h>
 #include <stdio.h>
 #include <unistd.h>
 int main(void) {
-  if (fork() == 0) { for (;;) { write(1, "late\n", 5); write(2, "late\n", 5); usleep(1000); } }
+  /* poll() waits in real time (usleep() is the virtual clock's: it would spin past the cap). */
+  if (fork() == 0) { for (;;) { write(1, "late\n", 5); write(2, "late\n", 5); poll(0, 0, 2); } }
   for (int i = 0; i < 1000; i++) printf("line %d of the first run\n", i);
-  usleep(20000);
+  poll(0, 0, 20);
   return 0;
 }
 )";
   RunOut first = served_run(pool, {{"chatty.c", chatty}});
+  EXPECT_EQ(first.run["verdict"], "ok") << first.run.dump(1);
   EXPECT_NE(first.run.value("stdout", "").find("line 999 of the first run"), std::string::npos);
   RunOut second = served_run(pool, {{"patrat.c", kRed}});
   EXPECT_EQ(box_runs(pool), 2);
