@@ -4,7 +4,6 @@
 // process killed and reaped, /tmp and /dev/shm emptied.
 #include <dirent.h>
 #include <fcntl.h>
-#include <ftw.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -32,7 +31,7 @@ constexpr long kMaxEntries = 20000;
 // A request names a student's files (and their definitions that collide with the C library's):
 // read into this one buffer, never the heap, and wiped once the child has its copy, so that the
 // next student's child, which gets a copy of this process's memory, finds none of it. Nothing
-// else of a run comes into this process (remove_files).
+// else of a run comes into this process's memory but on a wiped stack (remove_inside).
 char g_request[64 << 10];
 
 size_t read_request(int fd) {
@@ -78,42 +77,71 @@ bool kill_the_rest(pid_t self) {
 }
 
 long g_entries = 0;
-int remove_entry(const char* path, const struct stat*, int type, FTW*) {
-  if (++g_entries > kMaxEntries) return 1;
-  if (type == FTW_DP || type == FTW_D || type == FTW_DNR) return ::rmdir(path) == 0 ? 0 : 1;
-  return ::unlink(path) == 0 ? 0 : 1;
-}
 
-// A folder a step may have chmod'ed shut: opened again, all the way down, before the removal.
-void open_up(const std::string& dir, int depth) {
-  if (depth > 64 || g_entries > kMaxEntries) return;
-  ::chmod(dir.c_str(), 0700);
-  DIR* d = ::opendir(dir.c_str());
-  if (!d) return;
-  while (dirent* e = ::readdir(d)) {
-    if (!std::strcmp(e->d_name, ".") || !std::strcmp(e->d_name, "..")) continue;
-    ++g_entries;
-    if (e->d_type == DT_DIR) open_up(dir + "/" + e->d_name, depth + 1);
+struct Dirent64 {
+  ino64_t d_ino;
+  off64_t d_off;
+  unsigned short d_reclen;
+  unsigned char d_type;
+  char d_name[];
+};
+
+// Everything inside the folder `dir` refers to removed, links not followed, folders a run may
+// have chmod'ed shut opened again first. The names (a run's to choose: a message for the next
+// program) pass only through `buf`, on this stack, wiped before it returns: none stays in the
+// memory the next child copies. Readdir while removing may skip entries: passes are made until
+// one finds none.
+bool remove_inside(int dir, int depth) {
+  char buf[8192];
+  bool ok = depth <= 64;
+  for (int pass = 0; ok && pass < 1000; ++pass) {
+    bool removed_any = false;
+    if (::lseek(dir, 0, SEEK_SET) != 0) ok = false;
+    for (long n; ok && (n = ::syscall(SYS_getdents64, dir, buf, sizeof buf)) != 0;) {
+      if (n < 0) {
+        ok = false;
+        break;
+      }
+      for (long off = 0; ok && off < n;) {
+        const auto* d = reinterpret_cast<const Dirent64*>(buf + off);
+        off += d->d_reclen;
+        if (!std::strcmp(d->d_name, ".") || !std::strcmp(d->d_name, "..")) continue;
+        if (++g_entries > kMaxEntries) ok = false;
+        unsigned char type = d->d_type;
+        struct stat st {};
+        if (type == DT_UNKNOWN && ::fstatat(dir, d->d_name, &st, AT_SYMLINK_NOFOLLOW) == 0)
+          type = S_ISDIR(st.st_mode) ? DT_DIR : DT_REG;
+        if (type == DT_DIR) {
+          ::fchmodat(dir, d->d_name, 0700, 0);
+          const int sub = ::openat(dir, d->d_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+          if (sub < 0) {
+            ok = false;
+          } else {
+            ok = remove_inside(sub, depth + 1) && ok;
+            ::close(sub);
+          }
+          if (ok && ::unlinkat(dir, d->d_name, AT_REMOVEDIR) != 0) ok = false;
+        } else if (ok && ::unlinkat(dir, d->d_name, 0) != 0) {
+          ok = false;
+        }
+        removed_any = true;
+      }
+    }
+    if (!removed_any) break;
   }
-  ::closedir(d);
+  explicit_bzero(buf, sizeof buf);
+  return ok;
 }
 
-// Everything inside `dir` removed, `dir` itself kept with `mode`.
-bool empty_folder(const char* dir, mode_t mode) {
-  struct stat st {};
-  if (::lstat(dir, &st) != 0) return errno == ENOENT;
+// Everything inside `path` removed, `path` itself kept with `mode`.
+bool empty_folder(const char* path, mode_t mode) {
+  const int dir = ::open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+  if (dir < 0) return errno == ENOENT;
+  ::fchmod(dir, 0700);
   g_entries = 0;
-  open_up(dir, 0);
-  DIR* d = ::opendir(dir);
-  if (!d) return false;
-  bool ok = true;
-  while (dirent* e = ::readdir(d)) {
-    if (!std::strcmp(e->d_name, ".") || !std::strcmp(e->d_name, "..")) continue;
-    const std::string p = std::string(dir) + "/" + e->d_name;
-    if (::nftw(p.c_str(), remove_entry, 16, FTW_DEPTH | FTW_PHYS) != 0) ok = false;
-  }
-  ::closedir(d);
-  ::chmod(dir, mode);
+  const bool ok = remove_inside(dir, 0);
+  ::fchmod(dir, mode);
+  ::close(dir);
   return ok;
 }
 
@@ -121,26 +149,12 @@ struct BoxFolders {
   mode_t tmp = 01777, home = 0755, shm = 01777;
 };
 
-// The files go in a child of this process: their names (a run's to choose: a message for the
-// next run) then pass through that child's memory, never this one's, which the next run copies.
-bool remove_files(const BoxFolders& f) {
-  const pid_t cleaner = ::fork();
-  if (cleaner < 0) return false;
-  if (cleaner == 0) {
-    bool ok = empty_folder("/tmp", f.tmp);
-    ok = ::mkdir("/tmp/home", f.home) == 0 && ok;
-    ok = empty_folder("/dev/shm", f.shm) && ok;
-    std::_Exit(ok ? 0 : 1);
-  }
-  int status = 0;
-  while (::waitpid(cleaner, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
 bool make_box_clean(pid_t self, const BoxFolders& f) {
-  const bool killed = kill_the_rest(self);  // /proc's names are pids: nothing of the run's
-  return remove_files(f) && killed;
+  bool ok = kill_the_rest(self);  // /proc's names are pids: nothing of the run's
+  ok = empty_folder("/tmp", f.tmp) && ok;
+  ok = ::mkdir("/tmp/home", f.home) == 0 && ok;
+  ok = empty_folder("/dev/shm", f.shm) && ok;
+  return ok;
 }
 
 void report(const nlohmann::json& j) {
