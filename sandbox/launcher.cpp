@@ -237,6 +237,26 @@ Started spawn_step(const Spec& spec, Prepared& prep) {
   return st;
 }
 
+bool write_to_step(int fd, const std::string& s) {
+  sigset_t pipe_set, old;
+  sigemptyset(&pipe_set);
+  sigaddset(&pipe_set, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
+  size_t done = 0;
+  while (done < s.size()) {
+    ssize_t n = ::write(fd, s.data() + done, s.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<size_t>(n);
+  }
+  if (done < s.size()) {
+    timespec zero{0, 0};
+    sigtimedwait(&pipe_set, nullptr, &zero);  // a pending SIGPIPE, if the write raised one
+  }
+  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  return done == s.size();
+}
+
 bool append_capped(Output& out, const char* data, size_t n, size_t cap) {
   const size_t keep = std::min(n, cap - std::min(cap, out.data.size()));
   out.data.append(data, keep);
@@ -268,34 +288,26 @@ namespace {
 class ProcessImpl final : public Process {
  public:
   ProcessImpl(const Spec& spec, Prepared prep) : spec_(spec), prep_(std::move(prep)) {
-    if (prep_.setup_error.empty()) {
-      Started st = spawn_step(spec_, prep_);
-      pid_ = st.pid;
-      pidfd_ = st.pidfd;
-      reaped_ = st.reaped;
-      stdin_fd_ = st.stdin_fd;
-      out_fds_ = std::move(st.out_fds);
-      start_ = st.start;
-    }
+    if (prep_.setup_error.empty()) st_ = spawn_step(spec_, prep_);
     for (auto& [fd, target] : prep_.extra_fds) ::close(fd);
   }
   ~ProcessImpl() override {
-    if (pid_ > 0 && !reaped_) {
+    if (st_.pid > 0 && !st_.reaped) {
       kill_tree();
       int status;
-      ::waitpid(pid_, &status, 0);
+      ::waitpid(st_.pid, &status, 0);
     }
-    for (int fd : out_fds_) if (fd >= 0) ::close(fd);
-    if (stdin_fd_ >= 0) ::close(stdin_fd_);
-    if (pidfd_ >= 0) ::close(pidfd_);
+    for (int fd : st_.out_fds) if (fd >= 0) ::close(fd);
+    if (st_.stdin_fd >= 0) ::close(st_.stdin_fd);
+    if (st_.pidfd >= 0) ::close(st_.pidfd);
   }
 
-  int stdin_fd() override { return stdin_fd_; }
+  int stdin_fd() override { return st_.stdin_fd; }
   void close_stdin() override {
-    if (stdin_fd_ >= 0) ::close(stdin_fd_);
-    stdin_fd_ = -1;
+    if (st_.stdin_fd >= 0) ::close(st_.stdin_fd);
+    st_.stdin_fd = -1;
   }
-  void restart_wall_clock() override { start_ = Clock::now(); }
+  void restart_wall_clock() override { st_.start = Clock::now(); }
   void lower_cpu_limit(double seconds) override {
     if (seconds > 0 && seconds < spec_.limits.cpu_seconds) spec_.limits.cpu_seconds = seconds;
   }
@@ -323,22 +335,17 @@ class ProcessImpl final : public Process {
   }
 
  private:
-  void kill_tree() {
-    Started st;
-    st.pid = pid_;
-    st.reaped = reaped_;
-    kill_step(st, prep_.cgroup.get());
-  }
+  void kill_tree() { kill_step(st_, prep_.cgroup.get()); }
 
   // Reads what is available on channel i; false at EOF.
   bool drain(size_t i, Observation& o) {
     char buf[65536];
     for (;;) {
-      ssize_t n = ::read(out_fds_[i], buf, sizeof buf);
+      ssize_t n = ::read(st_.out_fds[i], buf, sizeof buf);
       if (n > 0) {
         if (append_capped(outputs_[i], buf, static_cast<size_t>(n), spec_.outputs[i].cap_bytes)) {
           if (o.truncated_channel < 0) o.truncated_channel = spec_.outputs[i].child_fd;
-          if (!reaped_ && o.host_kill == HostKill::none) {
+          if (!st_.reaped && o.host_kill == HostKill::none) {
             o.host_kill = HostKill::output_cap;
             kill_tree();
           }
@@ -353,28 +360,28 @@ class ProcessImpl final : public Process {
 
   void collect(Observation& o, Result& r) {
     outputs_.resize(spec_.outputs.size());
-    const auto deadline = start_ + std::chrono::duration_cast<Clock::duration>(
+    const auto deadline = st_.start + std::chrono::duration_cast<Clock::duration>(
                                        std::chrono::duration<double>(spec_.limits.wall_seconds));
     Clock::time_point drain_deadline{};
     rusage ru{};
     int status = 0;
     for (;;) {
       auto now = Clock::now();
-      if (!reaped_ && now >= deadline && o.host_kill == HostKill::none) {
+      if (!st_.reaped && now >= deadline && o.host_kill == HostKill::none) {
         o.host_kill = HostKill::wall_time;
         kill_tree();
       }
       std::vector<pollfd> pfds;
       std::vector<size_t> which;
-      for (size_t i = 0; i < out_fds_.size(); ++i) {
-        if (out_fds_[i] < 0) continue;
-        pfds.push_back({out_fds_[i], POLLIN, 0});
+      for (size_t i = 0; i < st_.out_fds.size(); ++i) {
+        if (st_.out_fds[i] < 0) continue;
+        pfds.push_back({st_.out_fds[i], POLLIN, 0});
         which.push_back(i);
       }
-      if (!reaped_) pfds.push_back({pidfd_, POLLIN, 0});
-      if (reaped_ && (pfds.empty() || now >= drain_deadline)) break;
+      if (!st_.reaped) pfds.push_back({st_.pidfd, POLLIN, 0});
+      if (st_.reaped && (pfds.empty() || now >= drain_deadline)) break;
       int timeout = 100;
-      if (!reaped_) {
+      if (!st_.reaped) {
         auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count();
         timeout = static_cast<int>(std::clamp<long long>(left, 1, 100));
       }
@@ -383,35 +390,35 @@ class ProcessImpl final : public Process {
       for (size_t k = 0; k < which.size(); ++k) {
         if (pfds[k].revents == 0) continue;
         if (!drain(which[k], o)) {
-          ::close(out_fds_[which[k]]);
-          out_fds_[which[k]] = -1;
+          ::close(st_.out_fds[which[k]]);
+          st_.out_fds[which[k]] = -1;
         }
       }
-      if (!reaped_ && prep_.cgroup && o.host_kill == HostKill::none) {
+      if (!st_.reaped && prep_.cgroup && o.host_kill == HostKill::none) {
         double cpu = prep_.cgroup->cpu_seconds();
         if (cpu > spec_.limits.cpu_seconds) {
           o.host_kill = HostKill::cpu_time;
           kill_tree();
         }
       }
-      if (!reaped_) {
-        pid_t w = ::wait4(pid_, &status, WNOHANG, &ru);
-        if (w == pid_) {
-          reaped_ = true;
-          o.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+      if (!st_.reaped) {
+        pid_t w = ::wait4(st_.pid, &status, WNOHANG, &ru);
+        if (w == st_.pid) {
+          st_.reaped = true;
+          o.wall_seconds = std::chrono::duration<double>(Clock::now() - st_.start).count();
           // Whatever is left of the tree (daemonised grandchildren) goes too; their pipes then
           // reach EOF, but a stuck writer must not hold the host forever.
-          ::kill(-pid_, SIGKILL);
+          ::kill(-st_.pid, SIGKILL);
           if (prep_.cgroup) prep_.cgroup->kill_all();
           drain_deadline = Clock::now() + std::chrono::milliseconds(500);
         }
       }
     }
-    if (!reaped_) {
+    if (!st_.reaped) {
       kill_tree();
-      ::wait4(pid_, &status, 0, &ru);
-      reaped_ = true;
-      o.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+      ::wait4(st_.pid, &status, 0, &ru);
+      st_.reaped = true;
+      o.wall_seconds = std::chrono::duration<double>(Clock::now() - st_.start).count();
     }
     o.exited = WIFEXITED(status);
     o.exit_code = o.exited ? WEXITSTATUS(status) : -1;
@@ -430,13 +437,9 @@ class ProcessImpl final : public Process {
 
   Spec spec_;
   Prepared prep_;
-  pid_t pid_ = -1;
-  int pidfd_ = -1;
-  bool reaped_ = false, waited_ = false;
-  int stdin_fd_ = -1;
-  std::vector<int> out_fds_;
+  Started st_;  // the step's handles (pid, pidfd, pipes, start), closed here
+  bool waited_ = false;
   std::vector<Output> outputs_;
-  Clock::time_point start_ = Clock::now();
 };
 
 }  // namespace

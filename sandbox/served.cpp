@@ -1,7 +1,6 @@
 #include "sandbox/served.h"
 
 #include <poll.h>
-#include <pthread.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,27 +17,6 @@ namespace glgrade::sandbox {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// Writes all of `s` to a pipe whose reader may be gone, without SIGPIPE in the host.
-bool write_all(int fd, const std::string& s) {
-  sigset_t pipe_set, old;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
-  size_t done = 0;
-  while (done < s.size()) {
-    ssize_t n = ::write(fd, s.data() + done, s.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<size_t>(n);
-  }
-  if (done < s.size()) {
-    timespec zero{0, 0};
-    sigtimedwait(&pipe_set, nullptr, &zero);  // a pending SIGPIPE, if the write raised one
-  }
-  pthread_sigmask(SIG_SETMASK, &old, nullptr);
-  return done == s.size();
-}
 
 class ServedBoxImpl final : public ServedBox {
  public:
@@ -83,7 +61,7 @@ class ServedBoxImpl final : public ServedBox {
     status_.clear();
 
     const auto t0 = Clock::now();
-    if (!write_all(st_.stdin_fd, request + "\n")) {
+    if (!write_to_step(st_.stdin_fd, request + "\n")) {
       end_box();
       return std::nullopt;
     }

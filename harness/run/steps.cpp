@@ -1,11 +1,5 @@
 #include "steps.h"
 
-#include <pthread.h>
-#include <signal.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <ctime>
 #include <filesystem>
 
 namespace glgrade::run {
@@ -43,17 +37,7 @@ sandbox::Spec base_spec(const View& v, const std::string& work, const Install& i
 }
 
 void send_line(sandbox::Process& to, const std::string& line) {
-  const int fd = to.stdin_fd();
-  sigset_t pipe_set, old;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old);
-  bool broke = ::write(fd, line.data(), line.size()) < 0 && errno == EPIPE;
-  if (broke) {
-    timespec zero{0, 0};
-    sigtimedwait(&pipe_set, nullptr, &zero);  // consume the pending SIGPIPE
-  }
-  pthread_sigmask(SIG_SETMASK, &old, nullptr);
+  sandbox::write_to_step(to.stdin_fd(), line);  // a runner already gone says so in its result
   to.close_stdin();
 }
 
