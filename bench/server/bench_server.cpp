@@ -45,6 +45,7 @@ struct Options {
   std::vector<std::string> serve_args;  // more options of every serve and worker process
   int slot_base = 500;  // sandbox slots clear of the test suites' (a shared machine)
   std::string label;
+  std::string keep;  // a copy of serve's data folder, for a look at its database afterwards
 };
 
 std::string loadavg() {
@@ -204,6 +205,25 @@ bool check_db(server::Db& db, const bench::BurstResult& r) {
     for (const auto& [k, v] : split) std::printf(" %s %.0f", k.c_str(), bench::quantile(v, 0.5));
     std::printf("\n");
   }
+  // Does a long burst slow as it goes (a growing database, the polls of more waiting)? Each
+  // fifth of the jobs by finish: how long it took, and its grades' median pipeline time.
+  const std::vector<server::Row> done =
+      db.query("SELECT j.finished_ms, o.data FROM jobs j JOIN outputs o ON o.job_id = j.id"
+               " AND o.name = 'timing.json' ORDER BY j.finished_ms");
+  if (done.size() >= 50) {
+    std::printf("  by fifth of the jobs finished (s taken, median total_ms):");
+    int64_t from = done.front().i64(0);
+    for (size_t f = 0; f < 5; ++f) {
+      const size_t a = done.size() * f / 5, b = done.size() * (f + 1) / 5;
+      std::vector<double> total;
+      for (size_t i = a; i < b; ++i)
+        total.push_back(json::parse(done[i].str(1)).value("total_ms", 0.0));
+      const int64_t to = done[b - 1].i64(0);
+      std::printf(" %.1f/%.0f", (to - from) / 1000.0, bench::quantile(total, 0.5));
+      from = to;
+    }
+    std::printf("\n");
+  }
   return rows == accepted && multi_grade == 0 && multi_job == 0 && not_done == 0;
 }
 
@@ -253,6 +273,7 @@ int main(int argc, char** argv) {
   app.add_option("--slot-base", o.slot_base, "first sandbox slot (UID 61000 + slot)")
       ->capture_default_str();
   app.add_option("--label", o.label);
+  app.add_option("--keep", o.keep, "copy serve's data folder (its database) here at the end");
   app.add_option("--server-arg", o.serve_args, "an option for glgrade serve/worker (repeatable)")
       ->allow_extra_args(false);
   CLI11_PARSE(app, argc, argv);
@@ -394,6 +415,12 @@ int main(int argc, char** argv) {
     rc = 2;
   }
   std::error_code ec;
+  if (!o.keep.empty()) {
+    fs::remove_all(o.keep, ec);
+    fs::copy(tmp + "/serve", o.keep, fs::copy_options::recursive | fs::copy_options::copy_symlinks,
+             ec);
+    if (ec) std::fprintf(stderr, "bench_server: --keep %s: %s\n", o.keep.c_str(), ec.message().c_str());
+  }
   fs::remove_all(tmp, ec);
   return rc;
 }
