@@ -1,4 +1,4 @@
-// Frames on disk: PNG (through OpenImageIO) and the digest of their pixels.
+// Frames on disk: PNG and the digest of their pixels.
 #pragma once
 
 #include <cstdint>
@@ -7,7 +7,8 @@
 
 namespace glgrade::run {
 
-// Writes 8-bit RGBA rows top-down; returns an empty string or the reason it failed.
+// Writes 8-bit RGBA rows top-down (as RGB when opaque: compare::save_png); returns an empty
+// string or the reason it failed.
 std::string write_png(const std::string& path, int width, int height,
                       const std::vector<uint8_t>& rgba);
 

@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -95,8 +96,10 @@ RunOut run(const Program& p) {
     Png img;
     img.width = in->spec().width;
     img.height = in->spec().height;
-    img.rgba.resize(static_cast<size_t>(img.width) * img.height * 4);
-    in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, img.rgba.data());
+    // Opaque frames are written as RGB: their channels into RGBA pixels, alpha left at 255.
+    img.rgba.assign(static_cast<size_t>(img.width) * img.height * 4, 255);
+    const int channels = std::min(in->spec().nchannels, 4);
+    in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, img.rgba.data(), /*xstride=*/4);
     r.frames[c["name"].get<std::string>()] = std::move(img);
   }
   // Everything a test looks at is in memory now; GLGRADE_KEEP_TEST_OUT keeps the files.
