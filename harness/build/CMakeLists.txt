@@ -6,6 +6,12 @@
 set(GLGRADE_STUDENT_FLAGS -fPIC -O0 -w -fpermissive -pipe -fmax-errors=20 -fno-diagnostics-color
     -fdiagnostics-plain-output -Dmain=glgrade_user_main)
 list(JOIN GLGRADE_STUDENT_FLAGS " " GLGRADE_STUDENT_FLAGS_STR)
+# C++ as Visual C++ compiles it by default (/std:c++14, the default since Visual Studio 2015):
+# g++ 12's own default, gnu++17, refuses what that course code does (`bool` incremented, a
+# `register` variable), and its <cmath> adds the special functions (std::beta, legendre...) to
+# every file: the C++ prefix header precompiled 17.7 MB against 9.0 MB, a C++ compile ~40%
+# slower. Also for a C file compiled with C++ ones, where -w keeps g++ quiet about it.
+set(GLGRADE_STUDENT_CXX_STD gnu++14)
 # The real compiler binaries: /usr/bin/cc goes through /etc/alternatives, which the box lacks.
 find_program(GLGRADE_GCC NAMES gcc-12 gcc REQUIRED)
 find_program(GLGRADE_GXX NAMES g++-12 g++ REQUIRED)
@@ -20,7 +26,7 @@ file(GLOB_RECURSE student_headers ${GLGRADE_INCLUDE_DIR}/*.h)
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/prefix_names.inc
   COMMAND ${GLGRADE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/gen_prefix_names.py --cc ${GLGRADE_CC}
-          --cxx ${GLGRADE_CXX} --include ${GLGRADE_INCLUDE_DIR}
+          --cxx ${GLGRADE_CXX} --cxx-std ${GLGRADE_STUDENT_CXX_STD} --include ${GLGRADE_INCLUDE_DIR}
           --out ${CMAKE_CURRENT_BINARY_DIR}/prefix_names.inc
   DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gen_prefix_names.py ${student_headers}
   COMMENT "Listing the C library names of the prefix header"
@@ -43,7 +49,8 @@ add_custom_command(
   COMMAND ${CMAKE_COMMAND} -E copy ${prefix} ${pch_dir}/glgrade_prefix.h
   COMMAND ${GLGRADE_CC} ${GLGRADE_STUDENT_FLAGS} -I${GLGRADE_INCLUDE_DIR} -xc-header
           ${prefix} -o ${pch_dir}/glgrade_prefix.h.gch/c
-  COMMAND ${GLGRADE_CXX} ${GLGRADE_STUDENT_FLAGS} -I${GLGRADE_INCLUDE_DIR} -xc++-header
+  COMMAND ${GLGRADE_CXX} ${GLGRADE_STUDENT_FLAGS} -std=${GLGRADE_STUDENT_CXX_STD}
+          -I${GLGRADE_INCLUDE_DIR} -xc++-header
           ${prefix} -o ${pch_dir}/glgrade_prefix.h.gch/c++
   DEPENDS ${student_headers}
   COMMENT "Precompiling the student prefix header")

@@ -83,6 +83,7 @@ std::vector<std::string> command(const Request& r, const Toolchain& t) {
   // a .c file for C++ and Visual C compiled .c as C.
   std::vector<std::string> cmd = {any_cxx ? GLGRADE_CXX : GLGRADE_CC};
   for (const std::string& f : split(GLGRADE_STUDENT_FLAGS)) cmd.push_back(f);
+  if (any_cxx) cmd.push_back(GLGRADE_STUDENT_CXX_STD);  // as the C++ header was precompiled
   cmd.insert(cmd.end(),
              {"-I" + t.pch_dir, "-I" + t.include_dir, "-I.", "-include", "glgrade_prefix.h"});
   // After the (precompiled) prefix: it renames the submission's own definitions only.

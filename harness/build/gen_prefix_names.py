@@ -47,7 +47,7 @@ def is_grader_or_gl(path, include_dir):
 
 def from_system_headers(compiler, lang, include_dir, prefix):
     """Identifiers and object-like macro names the prefix gets from the C (and C++) library."""
-    base = [compiler, "-x" + lang, "-w", "-I" + include_dir, "-E"]
+    base = compiler + ["-x" + lang, "-w", "-I" + include_dir, "-E"]
     text = subprocess.run(base + [prefix], check=True, capture_output=True, text=True).stdout
     idents, current = set(), ""
     for line in text.splitlines():
@@ -85,7 +85,7 @@ def colliding(compiler, lang, include_dir, prefix, candidates):
             f.write('#include "%s"\n' % prefix)
             for n in names:  # line k + 2 probes names[k]
                 f.write("struct glgrade_probe_t* %s;\n" % n)
-        r = subprocess.run([compiler, "-x" + lang, "-w", "-fpermissive", "-fmax-errors=0",
+        r = subprocess.run(compiler + ["-x" + lang, "-w", "-fpermissive", "-fmax-errors=0",
                             "-fsyntax-only", "-fno-diagnostics-color", "-I" + include_dir, probe],
                            capture_output=True, text=True)
     rejected = set()
@@ -108,13 +108,14 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--cc", required=True)
     ap.add_argument("--cxx", required=True)
+    ap.add_argument("--cxx-std", required=True, help="the students' C++ dialect, e.g. gnu++14")
     ap.add_argument("--include", required=True, help="harness/include")
     ap.add_argument("--out", required=True)
     a = ap.parse_args()
     include_dir = os.path.realpath(a.include)
     prefix = os.path.join(include_dir, "glgrade_prefix.h")
-    c = names_for(a.cc, "c", include_dir, prefix)
-    cxx = names_for(a.cxx, "c++", include_dir, prefix)
+    c = names_for([a.cc], "c", include_dir, prefix)
+    cxx = names_for([a.cxx, "-std=" + a.cxx_std], "c++", include_dir, prefix)
     for must in ("time", "y0", "index", "random", "remove", "exp"):  # the issue's examples
         if must not in c or must not in cxx:
             sys.exit("gen_prefix_names: '%s' missing: the probe is broken" % must)

@@ -62,6 +62,15 @@ TEST(CompileCommandTest, EachFileIsCompiledInItsOwnLanguageAndLinkedWithTheWrapL
   EXPECT_EQ(pos("-include") + 1, pos("glgrade_prefix.h"));
 }
 
+TEST(CompileCommandTest, CxxIsCompiledInVisualCxxsDefaultDialectAndCAsC) {
+  Toolchain t{"/inc", "/rt/pch", "/rt"};
+  auto has = [](const std::vector<std::string>& cmd, const std::string& a) {
+    return std::find(cmd.begin(), cmd.end(), a) != cmd.end();
+  };
+  EXPECT_TRUE(has(command({".", {"a.c", "b.cpp"}, "/out/student.so"}, t), "-std=gnu++14"));
+  EXPECT_FALSE(has(command({".", {"a.c"}, "/out/student.so"}, t), "-std=gnu++14"));
+}
+
 TEST(CompileCommandTest, SourcesAreRecognisedByExtensionWhateverTheCase) {
   EXPECT_TRUE(is_source("patrat.c"));
   EXPECT_TRUE(is_source("ROBOT.C"));

@@ -32,6 +32,22 @@ TEST(CompilerChoiceTest, CxxIsBuiltByGccAndSaysWhy) {
   EXPECT_EQ(r.frames.at("initial").at(100, 100), (std::array<int, 3>{255, 0, 0}));
 }
 
+TEST(CompilerChoiceTest, CxxThatVisualCxxTakesByDefaultBuildsAndRuns) {
+  // C++14, Visual C++'s default: a `register` variable and a `bool` incremented, both refused
+  // by g++'s own default (C++17: "use of an operand of type 'bool' in 'operator++' is
+  // forbidden"). The prefix's precompiled C++ header is then the one used (-Winvalid-pch would
+  // only warn; the frame and the compile's time say nothing of it, the dialect's test is this).
+  RunOut r = run({{{"patrat.cpp",
+                    aux_program("static bool g_drawn;", "register int k = 1; g_drawn++;\n"
+                                    "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT);\n"
+                                    "if (g_drawn && k) glColor3f(1,0,0);\n"
+                                    "glRectf(50, 50, 150, 150); glFlush();",
+                                    "")}}});
+  EXPECT_EQ(compiler_of(r), "gcc");
+  ASSERT_EQ(r.run["verdict"], "ok") << r.run.dump(2);
+  EXPECT_EQ(r.frames.at("initial").at(100, 100), (std::array<int, 3>{255, 0, 0}));
+}
+
 TEST(CompilerChoiceTest, ConstructorAttributeGoesToGccWhichRunsIt) {
   // tcc's in-memory output would never call the constructor; gcc's dlopen does.
   RunOut r = run({{{"patrat.c",
