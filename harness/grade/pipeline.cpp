@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <utility>
 
 #include "build/compile.h"
 #include "harness/compare/image_io.h"
@@ -151,16 +152,21 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   });
   runs.scenarios.resize(r.scenarios.size());
   std::optional<StoppedStart> stopped;
+  std::optional<std::pair<std::string, json>> not_compiled;  // the scenario, its run.json
   for (const size_t i : order) {
     const Scenario& s = r.scenarios[i];
     const run::Options& o = options[i];
     json j;
-    if (stopped && starts_alike(*stopped, s, o.limits.run)) {
+    if (not_compiled) {
+      fs::create_directories(o.out_dir);
+      j = compiled_like(not_compiled->second, not_compiled->first, s);
+    } else if (stopped && starts_alike(*stopped, s, o.limits.run)) {
       fs::create_directories(o.out_dir);
       j = run_like(*stopped, s);
     } else {
       j = env.run_program(o);  // run::InputError passes through: bad input
       if (!stopped) stopped = stopped_before_first_frame(s, o.limits.run, j);
+      if (failed_to_compile(j)) not_compiled.emplace(s.id, j);
     }
     {
       std::ofstream out(o.out_dir + "/run.json");

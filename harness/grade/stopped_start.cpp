@@ -45,4 +45,20 @@ json run_like(const StoppedStart& stopped, const Scenario& s) {
   return j;
 }
 
+bool failed_to_compile(const json& run_json) {
+  return run_json.value("verdict", "") == "compile_error";
+}
+
+json compiled_like(const json& failed, const std::string& scenario, const Scenario& s) {
+  json j = failed;
+  j["script"] = script::to_json(s.script);
+  j["captures"] = json::array();
+  j.erase("run");
+  j["timing"] = {{"total_ms", 0.0}};
+  j["runner"] = "not run";
+  j["compiled_like"] = scenario;
+  return j;
+}
+
 }  // namespace glgrade::grade
+

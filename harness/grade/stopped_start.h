@@ -37,4 +37,13 @@ bool starts_alike(const StoppedStart& stopped, const Scenario& s, const sandbox:
 // accounting.
 nlohmann::json run_like(const StoppedStart& stopped, const Scenario& s);
 
+// A submission that did not compile in one scenario does not in any other: a scenario changes
+// only the script and the run's limits, which the build (gcc's, under the grade's compile limits)
+// never sees. The run.json of `s` for it, not built again: the failed run's verdict and
+// diagnostics, `compiled_like` naming the scenario that was built. A compile that ran out of
+// time is built again (compile_timeout: the machine's load has a say in it).
+bool failed_to_compile(const nlohmann::json& run_json);
+nlohmann::json compiled_like(const nlohmann::json& failed, const std::string& scenario,
+                             const Scenario& s);
+
 }  // namespace glgrade::grade

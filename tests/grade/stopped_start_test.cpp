@@ -1,5 +1,6 @@
 // A program stopped before its first frame in one scenario is not run again for the scenarios
-// that start alike (grade/stopped_start.h); every other run still happens.
+// that start alike, nor one that did not compile built again (grade/stopped_start.h); every
+// other run still happens.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -149,6 +150,39 @@ TEST(StoppedStart, MoreCpuOrWallTimeThanTheStoppedRunHadIsNotAlike) {
   sandbox::Limits less = limits;
   less.cpu_seconds = 1.5;
   EXPECT_TRUE(starts_alike(*st, b, less));
+}
+
+json not_compiled(const char* verdict) {
+  json j = testing::finished_run(json::array());
+  j["verdict"] = verdict;
+  j["outcome"] = "not_run";
+  j["compile"] = {{"ok", false}, {"compiler", "gcc"}, {"diagnostics", "patrat.c:6: error: expected ';'"}};
+  return j;
+}
+
+TEST(NotCompiled, ACompileErrorIsNotBuiltAgainForAnyOtherScenario) {
+  const Graded g = grade_with(kThree, not_compiled("compile_error"));
+  EXPECT_EQ(g.ran, (std::vector<std::string>{"a"}));  // c's other window changes no build
+  for (const char* id : {"b", "c"}) {
+    const json& j = g.runs.at(id);
+    EXPECT_EQ(j["verdict"], "compile_error") << id;
+    EXPECT_EQ(j["compiled_like"], "a") << id;
+    EXPECT_EQ(j["runner"], "not run") << id;
+    EXPECT_EQ(j["compile"]["diagnostics"], "patrat.c:6: error: expected ';'") << id;
+    EXPECT_FALSE(j.contains("run")) << id;
+  }
+  EXPECT_EQ(g.runs.at("b")["script"]["steps"][0]["key"], "UP");
+  EXPECT_FALSE(g.runs.at("a").contains("compiled_like"));
+}
+
+TEST(NotCompiled, ACompileThatRanOutOfTimeIsBuiltAgain) {
+  const Graded g = grade_with(kThree, not_compiled("compile_timeout"));
+  EXPECT_EQ(g.ran, (std::vector<std::string>{"a", "b", "c"}));
+}
+
+TEST(NotCompiled, AProgramThatCompiledSpeaksForNoOther) {
+  const Graded g = grade_with(kThree, testing::finished_run(json::array({{{"name", "initial"}}})));
+  EXPECT_EQ(g.ran, (std::vector<std::string>{"a", "b", "c"}));
 }
 
 }  // namespace
