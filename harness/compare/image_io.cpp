@@ -85,7 +85,8 @@ bool write_rows(Codec& c, FILE* f, const cv::Mat& image, int colour_type, bool s
   png_set_compression_level(c.png, 1);
   // SUB rather than none: 30% smaller at about the same speed, flat colours being most of a
   // render. zlib's output buffer at 64 KiB instead of 8: 244 lab frames and evidence images
-  // 362 -> 300 ms, the same bytes (bench/README.md, "PNG"); RGB for opaque images, 421 -> 362.
+  // 362 -> 300 ms, the same bytes; RGB for opaque images, 421 -> 362 (bench/README.md, "One PNG
+  // writer").
   png_set_compression_buffer_size(c.png, 64 << 10);
   png_set_filter(c.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(c.png, c.info, png_uint_32(image.cols), png_uint_32(image.rows), 8, colour_type,

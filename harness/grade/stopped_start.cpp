@@ -61,4 +61,3 @@ json compiled_like(const json& failed, const std::string& scenario, const Scenar
 }
 
 }  // namespace glgrade::grade
-

@@ -35,8 +35,7 @@ TEST(CompilerChoiceTest, CxxIsBuiltByGccAndSaysWhy) {
 TEST(CompilerChoiceTest, CxxThatVisualCxxTakesByDefaultBuildsAndRuns) {
   // C++14, Visual C++'s default: a `register` variable and a `bool` incremented, both refused
   // by g++'s own default (C++17: "use of an operand of type 'bool' in 'operator++' is
-  // forbidden"). The prefix's precompiled C++ header is then the one used (-Winvalid-pch would
-  // only warn; the frame and the compile's time say nothing of it, the dialect's test is this).
+  // forbidden"), so this fails if the build goes back to it.
   RunOut r = run({{{"patrat.cpp",
                     aux_program("static bool g_drawn;", "register int k = 1; g_drawn++;\n"
                                     "glClearColor(0,0,0,1); glClear(GL_COLOR_BUFFER_BIT);\n"
