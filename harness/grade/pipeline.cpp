@@ -11,6 +11,7 @@
 #include "harness/compare/image_io.h"
 #include "harness/grade/references.h"
 #include "harness/grade/stopped_start.h"
+#include "run/shared_build.h"
 
 namespace glgrade::grade {
 namespace fs = std::filesystem;
@@ -122,6 +123,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   std::vector<std::string> all = files;
   for (const std::string& a : r.assets)
     if (!given.count(fs::path(a).filename().string())) all.push_back(a);
+  run::SharedBuild shared_build;  // one gcc build for every scenario (run/shared_build.h)
   std::vector<run::Options> options(r.scenarios.size());
   for (size_t i = 0; i < r.scenarios.size(); ++i) {
     const Scenario& s = r.scenarios[i];
@@ -140,6 +142,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.pool = env.pool;
     o.install = env.install;
     o.shader_cache = shader_cache_for(env, false);
+    o.shared_build = &shared_build;
   }
   // The scenario with the most CPU first: a program it stops before its first frame is then
   // not run again in any other that starts alike (stopped_start.h), whatever small differences

@@ -22,6 +22,7 @@
 #include "report.h"
 #include "results.h"
 #include "sandbox/upload.h"
+#include "shared_build.h"
 #include "staging.h"
 #include "steps.h"
 
@@ -190,14 +191,33 @@ std::optional<json> run_with_tcc(json j, const Staged& st, const View& v, const 
   return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
 }
 
-// gcc/g++ in the compile box, then the runner gets the .so: a pooled or served one, or one
-// started here before the compile so that llvmpipe's start-up overlaps it.
+// The runner gets the .so that is in the build folder now (`so`, its path in the box).
+json run_built(json j, const Staged& st, const View& v, const Options& o, ProgramRunner& runner,
+               const std::string& so, double staging_ms, double compile_ms,
+               std::chrono::steady_clock::time_point t0) {
+  const auto tr = std::chrono::steady_clock::now();
+  sandbox::Result r = runner.run(program_line(false, st, v, so));
+  j["runner"] = runner.kind();
+  const double run_ms = ms_since(tr);
+  Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
+  return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
+}
+
+// gcc/g++ in the compile box (or the grade's first build placed again: shared_build.h), then
+// the runner gets the .so: a pooled or served one, or one started here before the compile so
+// that llvmpipe's start-up overlaps it.
 json run_with_gcc(json j, const Staged& st, const View& v, const Options& o,
                   ProgramRunner& runner, double staging_ms,
                   std::chrono::steady_clock::time_point t0) {
   runner.start_early();
   const auto tc = std::chrono::steady_clock::now();
   build::Request req{v.box + "/src", st.sources, v.box + "/build/student.so"};
+  if (o.shared_build) {
+    if (std::optional<json> placed = place_build(*o.shared_build, st.work)) {
+      j["compile"] = *std::move(placed);
+      return run_built(std::move(j), st, v, o, runner, req.output, staging_ms, ms_since(tc), t0);
+    }
+  }
   if (!st.renames.empty()) {
     std::ofstream(st.work + "/" + build::kRenamesHeader) << build::renames_header(st.renames);
     req.renames = v.box + "/" + build::kRenamesHeader;
@@ -217,12 +237,8 @@ json run_with_gcc(json j, const Staged& st, const View& v, const Options& o,
     runner.discard();
     return compile_failure(std::move(j), b, compile_ms, ms_since(t0));
   }
-  const auto tr = std::chrono::steady_clock::now();
-  sandbox::Result r = runner.run(program_line(false, st, v, req.output));
-  j["runner"] = runner.kind();
-  const double run_ms = ms_since(tr);
-  Results res = parse_results(r.outputs.size() > 2 ? r.outputs[2].data : "");
-  return finish(std::move(j), r, res, o, staging_ms, compile_ms, run_ms, t0);
+  if (o.shared_build) keep_build(*o.shared_build, st.work, c);
+  return run_built(std::move(j), st, v, o, runner, req.output, staging_ms, compile_ms, t0);
 }
 
 // glgrade-vrml: in the pool's served box when there is one, else in a box of its own (also when

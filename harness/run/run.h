@@ -23,7 +23,8 @@ struct Install {
   static Install from_build();  // the build tree this binary belongs to (or $GLGRADE_INSTALL_*)
 };
 
-class RunnerPool;  // pool.h
+class RunnerPool;    // pool.h
+struct SharedBuild;  // shared_build.h
 
 struct StepLimits {
   sandbox::Limits compile, run;
@@ -46,6 +47,8 @@ struct Options {
   // llvmpipe's compiled shaders kept between runs (sandbox::ShaderCache; shader_db.h): off by
   // default. A pooled runner is taken only when its own is the same.
   sandbox::ShaderCache shader_cache;
+  // The gcc build of the grade's first scenario, for the others (shared_build.h), or null.
+  SharedBuild* shared_build = nullptr;
 };
 
 // Bad input (a missing file, a forbidden name): nothing was run.

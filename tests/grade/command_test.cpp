@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -202,6 +203,33 @@ TEST_F(GradeCommandTest, AProgramThatNeverDrawsItsFirstFrameIsStoppedOnceNotInEv
   ASSERT_EQ(ran.size(), 1u);
   ASSERT_EQ(not_run.size(), 2u);
   for (const json& run : not_run) EXPECT_EQ(run.value("stopped_like", ""), ran[0]) << run;
+}
+
+TEST_F(GradeCommandTest, ACxxHandInIsBuiltOnceForAllScenariosAndGetsFullMarks) {
+  // lab06/app1's reference as C++: gcc builds it for the scenario run first, and its shared
+  // object goes to the other two (run/shared_build.h), which draw what the reference draws.
+  std::ifstream in(std::string(SOURCE_DIR) + "/reference_labs/lab06/app1_robot.c");
+  const std::string src =
+      write("cxx/robot.cpp", std::string(std::istreambuf_iterator<char>(in), {}));
+  const Result r = glgrade("grade -a lab06/app1 " + src + " --out " + tmp + "/g --lang en");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json g = read_json(tmp + "/g/grade.json");
+  EXPECT_EQ(g["verdict"], "ok");
+  EXPECT_EQ(g["score"], g["max_score"]);
+  int built = 0, reused = 0;
+  for (const char* id : {"shoulder", "elbow", "up_down"}) {
+    const json c = read_json(tmp + "/g/runs/" + id + "/run.json")["compile"];
+    EXPECT_EQ(c["compiler"], "gcc") << id;
+    if (c.value("reused", false)) {
+      ++reused;
+      EXPECT_FALSE(c.contains("step")) << id << ": no compile ran";
+    } else {
+      ++built;
+      EXPECT_TRUE(c.contains("step")) << id;
+    }
+  }
+  EXPECT_EQ(built, 1);
+  EXPECT_EQ(reused, 2);
 }
 
 TEST_F(GradeCommandTest, ACompileErrorShowsTheStudentsFileAndLine) {
