@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 
 struct WorkDir {
   WorkDir() {
-    char tmpl[] = "/tmp/glgrade-shared-build-XXXXXX";
-    path = ::mkdtemp(tmpl);
+    std::string tmpl = (fs::temp_directory_path() / "glgrade-shared-build-XXXXXX").string();
+    path = ::mkdtemp(tmpl.data());
     fs::create_directories(path + "/build");
   }
   ~WorkDir() { fs::remove_all(path); }
