@@ -142,7 +142,8 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.pool = env.pool;
     o.install = env.install;
     o.shader_cache = shader_cache_for(env, false);
-    o.shared_build = &shared_build;
+    // With one scenario nothing would take the build: its bytes are not read back at all.
+    if (r.scenarios.size() > 1) o.shared_build = &shared_build;
   }
   // The scenario with the most CPU first: a program it stops before its first frame is then
   // not run again in any other that starts alike (stopped_start.h), whatever small differences

@@ -30,13 +30,23 @@ bool starts_alike(const StoppedStart& stopped, const Scenario& s, const sandbox:
          limits.cpu_seconds <= stopped.cpu_seconds && limits.wall_seconds <= stopped.wall_seconds;
 }
 
-json run_like(const StoppedStart& stopped, const Scenario& s) {
-  json j = stopped.run;
+namespace {
+
+// `s`'s run.json made of another scenario's run that speaks for it: its own script, nothing
+// captured, no accounting (nothing ran).
+json not_run_again(json j, const Scenario& s) {
   j["script"] = script::to_json(s.script);
   j["captures"] = json::array();
-  j.erase("run");  // no accounting: nothing ran
+  j.erase("run");
   j["timing"] = {{"total_ms", 0.0}};
   j["runner"] = "not run";
+  return j;
+}
+
+}  // namespace
+
+json run_like(const StoppedStart& stopped, const Scenario& s) {
+  json j = not_run_again(stopped.run, s);
   j["stopped_like"] = stopped.scenario;
   j["verdict_detail"] = "in scenario \"" + stopped.scenario +
                         "\", which starts the same way, the program was stopped before its " +
@@ -50,12 +60,7 @@ bool failed_to_compile(const json& run_json) {
 }
 
 json compiled_like(const json& failed, const std::string& scenario, const Scenario& s) {
-  json j = failed;
-  j["script"] = script::to_json(s.script);
-  j["captures"] = json::array();
-  j.erase("run");
-  j["timing"] = {{"total_ms", 0.0}};
-  j["runner"] = "not run";
+  json j = not_run_again(failed, s);
   j["compiled_like"] = scenario;
   return j;
 }

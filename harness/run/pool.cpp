@@ -70,13 +70,10 @@ std::unique_ptr<WarmRunner> RunnerPool::start_one(bool vrml) {
   }
   const View v = view_for(w->policy, w->work, install_);
   sandbox::Spec spec = runner_spec(v, w->work, install_, w->policy, limits_, shaders_);
-  if (vrml) {
-    spec.argv = {v.vrml, "--serve"};
-    w->served = sandbox::start_served(spec, w->policy);
-    return w;
-  }
-  if (serving_ == Serving::served) {
-    spec.argv = {v.runtime + "/glgrade-runner", "--serve", "--include", v.include};
+  if (vrml || serving_ == Serving::served) {
+    spec.argv = vrml ? std::vector<std::string>{v.vrml, "--serve"}
+                     : std::vector<std::string>{v.runtime + "/glgrade-runner", "--serve",
+                                                "--include", v.include};
     w->served = sandbox::start_served(spec, w->policy);
     return w;
   }
