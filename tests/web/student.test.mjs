@@ -68,6 +68,10 @@ test('a student submits the reference solution, watches it progress and sees ful
   await shot(page, 'student-progress');
   await page.locator('.score').waitFor({ timeout: 180000 });
   clearInterval(watch);
+  // The steps' last state, read once the score shows: the 50 ms look may not have come round
+  // between the steps turning to graded and the score (a fresh clone's second suite run saw
+  // only compiling and running). A page that never marks graded fails here.
+  stages.add(await page.locator('.steps li.done[data-stage="graded"]').getAttribute('data-stage', { timeout: 5000 }));
   assert.equal(page.url(), url, 'the page was not reloaded');
   // A fast grading may go from one stage to graded between two looks: at least one stage
   // before graded, and graded, on the same page.
