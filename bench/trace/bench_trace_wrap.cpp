@@ -12,6 +12,9 @@
 
 extern "C" void glgrade_rt_on_flush(int) {}
 extern "C" void glgrade_rt_on_color_mask(void) {}
+extern "C" void glgrade_rt_clear(unsigned mask) {
+  glClear(mask);
+}
 
 namespace {
 constexpr int kVertices = 300000;

@@ -1,6 +1,8 @@
 // The runtime core's present hook, recorded so tests can see what glFlush/glFinish reported.
 #include "flush_hook.h"
 
+#include <GL/gl.h>
+
 namespace glgrade::trace::testing {
 std::vector<int> g_flushes;
 }
@@ -11,3 +13,8 @@ extern "C" void glgrade_rt_on_flush(int is_finish) {
 
 // The runtime core's colour-mask hook: the trace tests only need it to exist.
 extern "C" void glgrade_rt_on_color_mask(void) {}
+
+// The runtime core clears in glClear's wrapper's place; without its window, GL's own clear.
+extern "C" void glgrade_rt_clear(unsigned mask) {
+  glClear(mask);
+}

@@ -59,6 +59,7 @@ const DisplayMode& mode();
 void set_mode(unsigned raw);
 void set_requested_geometry(int x, int y, int w, int h);
 void resize(int w, int h);   // reallocates the framebuffer
+void clear(GLbitfield mask);  // a program's glClear (keeps alpha at 1 without AUX_ALPHA)
 void swap_buffers();         // double-buffered present
 void on_flush(bool finish);  // single-buffered present hint
 void end_of_display();       // after each display callback

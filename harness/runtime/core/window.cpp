@@ -100,6 +100,30 @@ void keep_alpha_at_one() {
 
 }  // namespace
 
+// A window without AUX_ALPHA keeps its alpha at 1 by masking alpha writes (keep_alpha_at_one).
+// llvmpipe cannot clear under a partial mask: it draws a quad through a fragment shader that a
+// run first compiles (a run's first clear 14 ms with a warm shader cache, 28 without, against
+// 1.5 for a clear; each later one 0.3 against 0.1). With red, green and blue writable, a clear of
+// all four channels to the clear colour with alpha 1 leaves the same pixels (llvmpipe rounds both
+// alike: 4041 colours in and beyond 0..1 checked) and the alpha where it is kept. Any other mask,
+// or a clear compiled into a display list (where the state set here would be recorded too), is
+// GL's own.
+void clear(GLbitfield mask) {
+  if (!(mask & GL_COLOR_BUFFER_BIT) || !g_open || g_mode.alpha()) return glClear(mask);
+  GLint list = 0;
+  glGetIntegerv(GL_LIST_INDEX, &list);
+  GLboolean m[4];
+  glGetBooleanv(GL_COLOR_WRITEMASK, m);
+  if (list != 0 || !m[0] || !m[1] || !m[2] || m[3]) return glClear(mask);
+  GLfloat c[4];
+  glGetFloatv(GL_COLOR_CLEAR_VALUE, c);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glClearColor(c[0], c[1], c[2], 1);
+  glClear(mask);
+  glClearColor(c[0], c[1], c[2], c[3]);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+}
+
 nlohmann::json DisplayMode::to_json() const {
   return {{"raw", raw},           {"double", double_buffer()}, {"rgb", !index()},
           {"alpha", alpha()},     {"depth", depth_bits() > 0}, {"depth_bits", depth_bits()},
@@ -150,7 +174,7 @@ void open_window(const std::string& title) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   keep_alpha_at_one();
   glClearColor(0, 0, 0, 0);
-  glClear(GL_COLOR_BUFFER_BIT);
+  clear(GL_COLOR_BUFFER_BIT);
   glLoadIdentity();
   black(g_front, g_w, g_h);
   send({{"type", "window"},
@@ -225,4 +249,7 @@ extern "C" void glgrade_rt_on_flush(int is_finish) {
 }
 extern "C" void glgrade_rt_on_color_mask(void) {
   glgrade::rt::keep_alpha_at_one();
+}
+extern "C" void glgrade_rt_clear(unsigned mask) {
+  glgrade::rt::clear(mask);
 }

@@ -31,10 +31,12 @@ NOT_EXPORTED = {
 
 # Extra work some wrappers do; {0}, {1}... are the wrapper's arguments. "pre" runs before the
 # forward (it must see the arguments even if GL rejects them), "post" after it (the runtime
-# presents a single-buffered frame only once GL has finished drawing it).
+# presents a single-buffered frame only once GL has finished drawing it), "instead" in its place
+# (the code then forwards itself).
 HOOKS = {
     "glBegin": ("pre", "::glgrade::trace::detail::note_begin({0});"),
-    "glClear": ("pre", "::glgrade::trace::detail::note_clear({0});"),
+    # The runtime clears a window without AUX_ALPHA as a clear, not as a drawn quad: window.cpp.
+    "glClear": ("instead", "::glgrade::trace::detail::note_clear({0}); glgrade_rt_clear({0});"),
     "glFlush": ("post", "glgrade_rt_on_flush(0);"),
     "glFinish": ("post", "glgrade_rt_on_flush(1);"),
     # A window without AUX_ALPHA keeps its (always present) alpha at 1: see window.cpp.
@@ -176,12 +178,14 @@ def wrapper(p, index):
     when, code = HOOKS.get(name, (None, None))
     if code:
         code = "  " + code.format(*[f"a{i}" for i in range(len(p["params"]))])
+    if when in ("post", "instead") and p["ret"] != "void":
+        raise ParseError(f"{when} hook on non-void function: {p['text']}")
     if when == "pre":
         body.append(code)
     if when == "post":
-        if p["ret"] != "void":
-            raise ParseError(f"post hook on non-void function: {p['text']}")
         body += [f"  {name}({call_args});", code]
+    elif when == "instead":
+        body.append(code)
     else:
         body.append(f"  return {name}({call_args});")
     return (f"extern \"C\" GLGRADE_WRAP_EXPORT {signature(p, '__wrap_' + name)} {{\n" +
@@ -278,7 +282,8 @@ def main():
     gl_cpp = (HEADER_NOTE + '#include "trace_wrap_gl.h"\n#include "trace_table.h"\n'
               "#include <type_traits>\n\n"
               'extern "C" void glgrade_rt_on_flush(int is_finish);\n'
-              'extern "C" void glgrade_rt_on_color_mask(void);\n\n'
+              'extern "C" void glgrade_rt_on_color_mask(void);\n'
+              'extern "C" void glgrade_rt_clear(unsigned mask);\n\n'
               "namespace glgrade::trace::detail {\n"
               f"std::uint64_t g_counts[kFunctionCount];\n"
               "const FunctionInfo kFunctions[kFunctionCount] = {\n" + table_rows + "};\n"
