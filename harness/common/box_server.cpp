@@ -4,6 +4,7 @@
 // process killed and reaped, /tmp and /dev/shm emptied.
 #include <dirent.h>
 #include <fcntl.h>
+#include <malloc.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -180,6 +181,11 @@ std::string serve_runs() {
   if (::stat("/tmp", &st) == 0) f.tmp = st.st_mode & 07777;
   if (::stat("/tmp/home", &st) == 0) f.home = st.st_mode & 07777;
   if (::stat("/dev/shm", &st) == 0) f.shm = st.st_mode & 07777;
+  // What the server's start-up freed goes back to the kernel: a child's allocations there would
+  // each copy a page the server wrote (a fault per 4 KiB page) instead of taking fresh memory,
+  // which malloc asks in huge pages (GLIBC_TUNABLES, run/steps.cpp). A 300 burst's tcc runs: the
+  // child's context 26.6 -> 25.2 and 23.7 ms (medians of two bursts), their CPU 70.9 -> 68.6, 66.6.
+  malloc_trim(0);
   for (;;) {
     const size_t len = read_request(0);
     if (len == 0) std::exit(0);  // the host closed the box's requests
