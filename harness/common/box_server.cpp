@@ -3,6 +3,7 @@
 // started for that request would. Between children it makes the box as it was: every other
 // process killed and reaped, /tmp and /dev/shm emptied.
 #include <dirent.h>
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <malloc.h>
 #include <signal.h>
@@ -158,6 +159,17 @@ bool make_box_clean(pid_t self, const BoxFolders& f) {
   return ok;
 }
 
+// llvmpipe's first context initialises LLVM's X86 target, which registers a few hundred passes,
+// each behind a call_once that wakes a futex: a system call apiece in every child. Done here,
+// once, it is LLVM's static registries only (no Mesa state, thread or descriptor), the same for
+// every child. Looked up, not linked: Mesa brought libLLVM, and another target's names are
+// simply not there. A 1000 burst's tcc runs: the child's context 25.5 -> 21.7 ms (medians).
+void initialise_llvm_target() {
+  for (const char* name : {"LLVMInitializeX86TargetInfo", "LLVMInitializeX86Target",
+                           "LLVMInitializeX86TargetMC", "LLVMInitializeX86AsmPrinter"})
+    if (void* f = ::dlsym(RTLD_DEFAULT, name)) reinterpret_cast<void (*)()>(f)();
+}
+
 void report(const nlohmann::json& j) {
   const std::string line = "done " + j.dump() + "\n";
   size_t done = 0;
@@ -186,6 +198,7 @@ std::string serve_runs() {
   // which malloc asks in huge pages (GLIBC_TUNABLES, run/steps.cpp). A 300 burst's tcc runs: the
   // child's context 26.6 -> 25.2 and 23.7 ms (medians of two bursts), their CPU 70.9 -> 68.6, 66.6.
   malloc_trim(0);
+  initialise_llvm_target();
   for (;;) {
     const size_t len = read_request(0);
     if (len == 0) std::exit(0);  // the host closed the box's requests

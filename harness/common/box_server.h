@@ -7,7 +7,8 @@
 namespace glgrade {
 
 // Serves request lines from fd 0 until EOF (then exits): each in a forked child, reported on
-// fd 4 once the box is clean again. Returns only in a child, with its request line.
+// fd 4 once the box is clean again. Returns only in a child, with its request line. Before the
+// first request it initialises LLVM's X86 target and trims its heap, which every child shares.
 std::string serve_runs();
 
 }  // namespace glgrade

@@ -6,7 +6,6 @@
 // loads the student.so gcc built. Then it calls the program's main (or WinMain). Everything it
 // reports goes through the results channel (harness/protocol/channel.h); the host decides the
 // outcome.
-#include <dlfcn.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -131,17 +130,6 @@ bool load_script(const Args& a) {
   }
 }
 
-// llvmpipe's first context initialises LLVM's X86 target, which registers a few hundred passes,
-// each behind a call_once that wakes a futex: a system call apiece in every served child. The
-// served box's server does it once, before any request: LLVM's static registries only (no Mesa
-// state, thread or descriptor), the same for every child. Looked up, not linked: Mesa brings
-// libLLVM, and another target's names are simply not there.
-void initialise_llvm_target() {
-  for (const char* name : {"LLVMInitializeX86TargetInfo", "LLVMInitializeX86Target",
-                           "LLVMInitializeX86TargetMC", "LLVMInitializeX86AsmPrinter"})
-    if (void* f = dlsym(RTLD_DEFAULT, name)) reinterpret_cast<void (*)()>(f)();
-}
-
 glgrade::runner::Loaded compile_here(const Args& a) {
   alarm(kTccSeconds);  // SIGALRM ends the runner: the host sees no "compiled" and runs gcc
   glgrade::runner::Loaded l =
@@ -174,7 +162,6 @@ int main(int argc, char** argv) {
   if (pooled) glgrade::runner::warm_up_tcc({argv[3]});
   std::string line;
   if (served) {
-    initialise_llvm_target();
     line = glgrade::serve_runs();
     g_mark = real_ms();
   }
