@@ -163,7 +163,7 @@ bool make_box_clean(pid_t self, const BoxFolders& f) {
 // each behind a call_once that wakes a futex: a system call apiece in every child. Done here,
 // once, it is LLVM's static registries only (no Mesa state, thread or descriptor), the same for
 // every child. Looked up, not linked: Mesa brought libLLVM, and another target's names are
-// simply not there. A 1000 burst's tcc runs: the child's context 25.5 -> 21.7 ms (medians).
+// simply not there. 300 bursts' tcc runs: the child's context 25.2, 23.7 -> 19.8, 19.3 ms.
 void initialise_llvm_target() {
   for (const char* name : {"LLVMInitializeX86TargetInfo", "LLVMInitializeX86Target",
                            "LLVMInitializeX86TargetMC", "LLVMInitializeX86AsmPrinter"})

@@ -72,5 +72,16 @@ TEST(ClearTest, AClearInADisplayListUsesTheClearColourOfWhenTheListIsCalled) {
   EXPECT_EQ(r.run["stdout"], "");
 }
 
+TEST(ClearTest, AClearBetweenBeginAndEndIsGLsErrorAndClearsNothing) {
+  RunOut r = run_display(
+      "static int shown = 0;\n",
+      "glClearColor(0, 1, 0, 1); glClear(GL_COLOR_BUFFER_BIT); glClearColor(1, 0, 0, 1);"
+      " glBegin(GL_POINTS); glClear(GL_COLOR_BUFFER_BIT); glEnd();"
+      " { GLenum e = glGetError(); if (!shown++) printf(\"%#x %#x\\n\", e, glGetError()); }"
+      " glFlush();");
+  EXPECT_EQ(r.run["stdout"], "0x502 0\n");  // GL_INVALID_OPERATION, once
+  EXPECT_EQ(r.frames.at("c").at(10, 10), (std::array<int, 3>{0, 255, 0}));
+}
+
 }  // namespace
 }  // namespace glgrade::testing

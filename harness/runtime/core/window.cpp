@@ -110,12 +110,14 @@ void keep_alpha_at_one() {
 // GL's own.
 void clear(GLbitfield mask) {
   if (!(mask & GL_COLOR_BUFFER_BIT) || !g_open || g_mode.alpha()) return glClear(mask);
+  // Between glBegin and glEnd a query fails and leaves these as they are: GL's own clear then
+  // records the error it would have.
   GLint list = 0;
   glGetIntegerv(GL_LIST_INDEX, &list);
-  GLboolean m[4];
+  GLboolean m[4] = {GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE};
   glGetBooleanv(GL_COLOR_WRITEMASK, m);
   if (list != 0 || !m[0] || !m[1] || !m[2] || m[3]) return glClear(mask);
-  GLfloat c[4];
+  GLfloat c[4] = {0, 0, 0, 0};
   glGetFloatv(GL_COLOR_CLEAR_VALUE, c);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glClearColor(c[0], c[1], c[2], 1);
