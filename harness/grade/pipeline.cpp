@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "build/compile.h"
+#include "run/results.h"
 #include "harness/compare/image_io.h"
 #include "harness/grade/references.h"
 #include "harness/grade/stopped_start.h"
@@ -83,7 +84,23 @@ void check_submission(const Rubric& r, const std::vector<std::string>& files) {
     throw run::InputError("no C or C++ source among the files (.c, .cpp): hand in the program");
 }
 
-ScenarioRun load_run(const std::string& dir, json run_json) {
+namespace {
+
+// The pixels of capture `name` as an RGBA image, or empty.
+cv::Mat kept_frame(const std::vector<run::Frame>* pixels, const std::string& name) {
+  if (!pixels) return {};
+  for (const run::Frame& f : *pixels) {
+    if (f.name != name || f.width <= 0 || f.height <= 0 ||
+        f.rgba.size() != static_cast<size_t>(f.width) * f.height * 4)
+      continue;
+    return cv::Mat(f.height, f.width, CV_8UC4, const_cast<uint8_t*>(f.rgba.data())).clone();
+  }
+  return {};
+}
+
+}  // namespace
+
+ScenarioRun load_run(const std::string& dir, json run_json, const std::vector<run::Frame>* pixels) {
   ScenarioRun s;
   for (const json& c : run_json.value("captures", json::array())) {
     const std::string name = c.value("name", ""), file = c.value("file", "");
@@ -91,6 +108,11 @@ ScenarioRun load_run(const std::string& dir, json run_json) {
     const std::string path = (fs::path(dir) / file).string();
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) continue;  // the host said why in run.json
+    if (cv::Mat kept = kept_frame(pixels, name); !kept.empty()) {
+      s.frames[name] = std::move(kept);
+      s.frame_files[name] = path;
+      continue;
+    }
     try {
       s.frames[name] = compare::load_rgba8(path);
     } catch (const std::exception& e) {
@@ -154,6 +176,8 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     return options[a].limits.run.cpu_seconds > options[b].limits.run.cpu_seconds;
   });
+  std::vector<std::vector<run::Frame>> pixels(r.scenarios.size());
+  for (size_t i = 0; i < options.size(); ++i) options[i].frames = &pixels[i];
   runs.scenarios.resize(r.scenarios.size());
   std::optional<StoppedStart> stopped;
   std::optional<std::pair<std::string, json>> not_compiled;  // the scenario, its run.json
@@ -176,7 +200,8 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
       std::ofstream out(o.out_dir + "/run.json");
       out << j.dump(1, ' ', false, json::error_handler_t::replace);
     }
-    runs.scenarios[i] = load_run(o.out_dir, std::move(j));
+    runs.scenarios[i] = load_run(o.out_dir, std::move(j), &pixels[i]);
+    pixels[i].clear();
   }
   return runs;
 }

@@ -50,8 +50,10 @@ using Progress = std::function<void(const std::string& stage)>;
 // many, a compiled program, a scene for a C lab...), saying what to hand in instead.
 void check_submission(const Rubric& rubric, const std::vector<std::string>& files);
 
-// run.json and the frames of one run folder.
-ScenarioRun load_run(const std::string& dir, nlohmann::json run_json);
+// run.json and the frames of one run folder; a frame among `pixels` (run::Options::frames) is
+// taken from there instead of its PNG, which must be there all the same.
+ScenarioRun load_run(const std::string& dir, nlohmann::json run_json,
+                     const std::vector<run::Frame>* pixels = nullptr);
 
 // Runs `files` (with the assignment's assets) over every scenario into out_dir/runs/<scenario>/.
 // With the reference's runs, each scenario's CPU limit is scenario_cpu_limit of the reference's.

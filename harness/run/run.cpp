@@ -75,6 +75,7 @@ json finish(json j, const sandbox::Result& r, const Results& res, const Options&
             double staging_ms, double compile_ms, double run_ms,
             std::chrono::steady_clock::time_point t0) {
   const double writing_ms = report_run(j, r, res, o.out_dir);
+  if (o.frames) *o.frames = res.frames;
   json timing = {{"staging_ms", staging_ms},
                  {"compile_ms", compile_ms},
                  {"run_ms", run_ms},

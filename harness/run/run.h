@@ -25,6 +25,7 @@ struct Install {
 
 class RunnerPool;    // pool.h
 struct SharedBuild;  // shared_build.h
+struct Frame;        // results.h
 
 struct StepLimits {
   sandbox::Limits compile, run;
@@ -49,6 +50,9 @@ struct Options {
   sandbox::ShaderCache shader_cache;
   // The gcc build of the grade's first scenario, for the others (shared_build.h), or null.
   SharedBuild* shared_build = nullptr;
+  // Given, it gets the captured frames' pixels as they were written to out_dir (a run of a
+  // program; a scene's are not kept): the grade compares them without decoding its own PNGs.
+  std::vector<Frame>* frames = nullptr;
 };
 
 // Bad input (a missing file, a forbidden name): nothing was run.

@@ -11,6 +11,7 @@ add_executable(grade_tests
   shader_cache_test.cpp
   cpu_limit_test.cpp
   stopped_start_test.cpp
+  load_run_test.cpp
   fixtures.cpp
 )
 target_link_libraries(grade_tests PRIVATE glgrade_grade GTest::gtest_main)
