@@ -127,8 +127,9 @@ class Process {
   virtual void lower_cpu_limit(double seconds) = 0;
 };
 
-// Writes all of `data` to a step's input (Process::stdin_fd(), a served box's requests): the step
-// may be gone, so a broken pipe is a false return, never SIGPIPE in the host.
+// Writes all of `data` to a step's input (Process::stdin_fd(), a served box's requests) or any
+// other descriptor, retrying short and interrupted writes: the step may be gone, so a broken pipe
+// is a false return, never SIGPIPE in the host.
 bool write_to_step(int fd, const std::string& data);
 
 // Launches the step; an unusable sandbox yields a Process whose wait() reports internal_error

@@ -146,6 +146,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   for (const std::string& a : r.assets)
     if (!given.count(fs::path(a).filename().string())) all.push_back(a);
   run::SharedBuild shared_build;  // one gcc build for every scenario (run/shared_build.h)
+  std::vector<std::vector<run::Frame>> pixels(r.scenarios.size());  // each run's, until loaded
   std::vector<run::Options> options(r.scenarios.size());
   for (size_t i = 0; i < r.scenarios.size(); ++i) {
     const Scenario& s = r.scenarios[i];
@@ -166,6 +167,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     o.shader_cache = shader_cache_for(env, false);
     // With one scenario nothing would take the build: its bytes are not read back at all.
     if (r.scenarios.size() > 1) o.shared_build = &shared_build;
+    o.frames = &pixels[i];
   }
   // The scenario with the most CPU first: a program it stops before its first frame is then
   // not run again in any other that starts alike (stopped_start.h), whatever small differences
@@ -176,8 +178,6 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
     return options[a].limits.run.cpu_seconds > options[b].limits.run.cpu_seconds;
   });
-  std::vector<std::vector<run::Frame>> pixels(r.scenarios.size());
-  for (size_t i = 0; i < options.size(); ++i) options[i].frames = &pixels[i];
   runs.scenarios.resize(r.scenarios.size());
   std::optional<StoppedStart> stopped;
   std::optional<std::pair<std::string, json>> not_compiled;  // the scenario, its run.json

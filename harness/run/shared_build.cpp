@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "sandbox/safe_read.h"
+#include "sandbox/sandbox.h"
 
 namespace glgrade::run {
 namespace {
@@ -39,13 +40,9 @@ std::optional<nlohmann::json> place_build(const SharedBuild& shared, const std::
   if (dir.fd < 0) return std::nullopt;
   const Fd out{::openat(dir.fd, kSo, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644)};
   if (out.fd < 0) return std::nullopt;
-  for (size_t done = 0; done < shared.so.size();) {
-    const ssize_t n = ::write(out.fd, shared.so.data() + done, shared.so.size() - done);
-    if (n <= 0) {
-      ::unlinkat(dir.fd, kSo, 0);
-      return std::nullopt;
-    }
-    done += static_cast<size_t>(n);
+  if (!sandbox::write_to_step(out.fd, shared.so)) {
+    ::unlinkat(dir.fd, kSo, 0);
+    return std::nullopt;
   }
   nlohmann::json c = shared.compile;
   c.erase("step");  // no compile step ran for this scenario
