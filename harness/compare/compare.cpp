@@ -247,7 +247,7 @@ void add_findings(const Pair& p, const Settings& s, Result& r) {
 }  // namespace
 
 Comparison compare_images(const cv::Mat& ref_in, const cv::Mat& sub_in, const Settings& s,
-                          const cv::Mat& care_in) {
+                          const cv::Mat& care_in, const EvidenceKinds& kinds) {
   Comparison out;
   Result& r = out.result;
   const cv::Mat ref = ref_in.type() == CV_8UC4 ? ref_in : to_rgba8(ref_in);
@@ -308,7 +308,10 @@ Comparison compare_images(const cv::Mat& ref_in, const cv::Mat& sub_in, const Se
   const SsimResult ss = ssim_rgb(ref, psub, primary.dev.changed);
   r.ssim = ss.mean;
   r.ssim_channels = ss.channel;
-  FlipResult fl = flip_ldr(ref, psub, s.ppd, primary.dev.changed, s.evidence);
+  // Identical: nothing differs (unchanged pixels, no shift forgiven), whatever the gates say.
+  const bool identical = primary.dev.changed_count == 0 && !r.offset_forgiven;
+  const bool render = s.evidence && (kinds.of_identical || !identical);
+  FlipResult fl = flip_ldr(ref, psub, s.ppd, primary.dev.changed, render && kinds.heatmap);
   r.flip_mean = fl.mean;
   r.flip_q1 = fl.weighted_q1;
   r.flip_median = fl.weighted_median;
@@ -321,7 +324,7 @@ Comparison compare_images(const cv::Mat& ref_in, const cv::Mat& sub_in, const Se
   if (s.min_ssim && r.ssim < *s.min_ssim) r.failed_gates.push_back("ssim");
   if (s.max_flip_mean && r.flip_mean > *s.max_flip_mean) r.failed_gates.push_back("flip_mean");
   if (s.min_iou && r.iou < *s.min_iou) r.failed_gates.push_back("iou");
-  if (r.changed_pixels == 0 && !r.offset_forgiven) {
+  if (identical) {
     r.status = Status::kIdentical;
   } else {
     r.status = r.failed_gates.empty() ? Status::kMatch : Status::kMismatch;
@@ -331,9 +334,11 @@ Comparison compare_images(const cv::Mat& ref_in, const cv::Mat& sub_in, const Se
   if (s.evidence) {
     Evidence& e = out.evidence;
     e.error_mask = primary.dev.error;
-    e.diff = render_diff(ref, primary.dev.error, primary.fg_ref, primary.fg_sub);
-    e.flip_heatmap = render_heatmap(fl.map);
-    e.side_by_side = render_side_by_side(ref, sub0, e.diff);
+    if (render) {
+      e.diff = render_diff(ref, primary.dev.error, primary.fg_ref, primary.fg_sub);
+      if (kinds.heatmap) e.flip_heatmap = render_heatmap(fl.map);
+      e.side_by_side = render_side_by_side(ref, sub0, e.diff);
+    }
   }
   return out;
 }

@@ -78,10 +78,18 @@ struct Comparison {
   Evidence evidence;  // empty images when settings.evidence is false
 };
 
+// Which of the evidence images a caller shows (with settings.evidence; the error mask always):
+// the others are not rendered. A caller may do without the heatmap, or, for a pair that does not
+// differ in one pixel (Status::kIdentical), without any picture beyond the two frames.
+struct EvidenceKinds {
+  bool heatmap = true;
+  bool of_identical = true;  // diff, heatmap and side-by-side of an identical pair
+};
+
 // ref, sub: any 1..4 channel 8U/16U/32F image (converted to RGBA8). care: optional mask of the
 // reference's size; black or fully transparent pixels are ignored (as are settings.ignore).
 // Throws SettingsError if the care mask's size does not fit.
 Comparison compare_images(const cv::Mat& ref, const cv::Mat& sub, const Settings& settings,
-                          const cv::Mat& care = {});
+                          const cv::Mat& care = {}, const EvidenceKinds& kinds = {});
 
 }  // namespace glgrade::compare

@@ -16,8 +16,10 @@ struct Frame {
   std::string file;
 };
 
+// Evidence: the two frames, and where they differ the difference picture and the strip of all
+// three (of an identical pair too with `all_evidence`).
 void grade_image(const ImageSpec& spec, const Frame& reference, const Frame& submission,
-                 const cv::Mat& mask, CriterionResult& out);
+                 const cv::Mat& mask, CriterionResult& out, bool all_evidence = false);
 
 // `frames`: the submission's captures by name; `context`: what the script did between the two
 // captures, in words ("pressing UP 3 times"), empty if nothing or not known.

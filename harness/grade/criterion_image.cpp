@@ -30,9 +30,11 @@ double points_for(double fraction, double max_points) {
 }
 
 void grade_image(const ImageSpec& spec, const Frame& reference, const Frame& submission,
-                 const cv::Mat& mask, CriterionResult& out) {
-  const compare::Comparison c =
-      compare::compare_images(reference.image, submission.image, spec.settings, mask);
+                 const cv::Mat& mask, CriterionResult& out, bool all_evidence) {
+  // The page shows no heatmap; a difference picture of nothing shows nothing either.
+  const compare::Comparison c = compare::compare_images(
+      reference.image, submission.image, spec.settings, mask,
+      {.heatmap = false, .of_identical = all_evidence});
   const compare::Result& r = c.result;
   out.figures = compare::to_json(r);
   out.figures.erase("summary");  // said in the feedback

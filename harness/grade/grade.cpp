@@ -179,7 +179,7 @@ GradeResult grade(const Rubric& rubric, const Runs& submission, const Runs& refe
       } else {
         auto m = options.masks.find(k.id);
         grade_image(*im, rf->second, sf->second, m == options.masks.end() ? cv::Mat() : m->second,
-                    r);
+                    r, options.all_evidence);
       }
     } else if (const auto* t = std::get_if<TraceSpec>(&k.spec)) {
       grade_trace(*t, view, r);

@@ -62,8 +62,9 @@ struct GradeResult {
 };
 
 struct GradeOptions {
-  // Images are only made for criteria that lost points (and the reference/submission pair of
-  // every image criterion) unless this is set.
+  // Images are only made for criteria that lost points, and for every image criterion its
+  // reference/submission pair (with the difference picture and the strip unless the two are
+  // identical), unless this is set.
   bool all_evidence = false;
   // Care masks of image criteria, loaded by the caller: criterion id -> mask image.
   std::map<std::string, cv::Mat> masks;

@@ -307,5 +307,28 @@ TEST(Evidence, DiffMarksMissingExtraAndColourDifferently) {
   EXPECT_EQ(cv::countNonZero(c.evidence.error_mask), c.result.mismatch_pixels);
 }
 
+TEST(Evidence, OnlyTheKindsACallerShowsAreRendered) {
+  Shapes changed;
+  changed.box = {60, 200, 40};
+  const EvidenceKinds grade_kinds{.heatmap = false, .of_identical = false};
+  const Comparison differ =
+      compare_images(synth::frame(), synth::frame(changed), Settings{}, {}, grade_kinds);
+  EXPECT_FALSE(differ.evidence.diff.empty());
+  EXPECT_FALSE(differ.evidence.side_by_side.empty());
+  EXPECT_TRUE(differ.evidence.flip_heatmap.empty());
+  // An identical pair: its figures as ever, no picture of the difference there is not.
+  const Comparison same = compare_images(synth::frame(), synth::frame(), Settings{}, {}, grade_kinds);
+  EXPECT_EQ(same.result.status, Status::kIdentical);
+  EXPECT_DOUBLE_EQ(same.result.ssim, 1.0);
+  EXPECT_TRUE(same.evidence.diff.empty());
+  EXPECT_TRUE(same.evidence.side_by_side.empty());
+  EXPECT_FALSE(same.evidence.error_mask.empty());
+  // By default everything, an identical pair's included (glgrade compare --out).
+  const Comparison all = compare_images(synth::frame(), synth::frame(), Settings{});
+  EXPECT_FALSE(all.evidence.diff.empty());
+  EXPECT_FALSE(all.evidence.flip_heatmap.empty());
+  EXPECT_FALSE(all.evidence.side_by_side.empty());
+}
+
 }  // namespace
 }  // namespace glgrade::compare

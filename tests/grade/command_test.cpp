@@ -81,7 +81,10 @@ TEST_F(GradeCommandTest, TheReferenceSolutionGetsFullMarksWithEvidenceAndGradesc
     for (const json& e : c["evidence"])
       EXPECT_TRUE(fs::is_regular_file(tmp + "/g/" + e["file"].get<std::string>())) << e;
   }
-  EXPECT_TRUE(fs::is_regular_file(tmp + "/g/evidence/initial-strip.png"));
+  // Its frame is the reference's own: the two frames, and no difference picture of nothing.
+  EXPECT_TRUE(fs::is_regular_file(tmp + "/g/evidence/initial-reference.png"));
+  EXPECT_TRUE(fs::is_regular_file(tmp + "/g/evidence/initial-submission.png"));
+  EXPECT_FALSE(fs::exists(tmp + "/g/evidence/initial-strip.png"));
   EXPECT_TRUE(fs::is_regular_file(tmp + "/g/feedback.md"));
   const json gs = read_json(tmp + "/g/results.json");
   EXPECT_EQ(gs["score"], g["score"]);

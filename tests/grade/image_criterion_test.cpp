@@ -11,25 +11,45 @@ using testing::frame_with_rect;
 
 const cv::Size kSize(200, 150);
 
-CriterionResult run(const ImageSpec& spec, const cv::Mat& ref, const cv::Mat& sub) {
+CriterionResult run(const ImageSpec& spec, const cv::Mat& ref, const cv::Mat& sub,
+                    bool all_evidence = false) {
   CriterionResult r;
   r.max_points = 4;
-  grade_image(spec, Frame{ref, ""}, Frame{sub, ""}, cv::Mat(), r);
+  grade_image(spec, Frame{ref, ""}, Frame{sub, ""}, cv::Mat(), r, all_evidence);
   return r;
+}
+
+std::vector<std::string> roles(const CriterionResult& r) {
+  std::vector<std::string> out;
+  for (const EvidenceImage& e : r.evidence) out.push_back(e.role);
+  return out;
 }
 
 TEST(ImageCriterionTest, AMatchingFrameGetsEveryPointAndTheFourEvidenceImages) {
   ImageSpec s;
   s.capture = "initial";
   const cv::Mat ref = frame_with_rect(kSize, {50, 50, 40, 40});
+  cv::Mat sub = ref.clone();
+  sub.at<cv::Vec4b>(60, 60)[0] ^= 4;  // one pixel, within the threshold: a match, not identical
+  const CriterionResult r = run(s, ref, sub);
+  EXPECT_EQ(r.status, Status::passed);
+  EXPECT_EQ(r.points, 4);
+  EXPECT_EQ(r.figures["status"], "match");
+  EXPECT_EQ(roles(r), (std::vector<std::string>{"reference", "submission", "diff", "strip"}));
+}
+
+TEST(ImageCriterionTest, AnIdenticalFrameShowsTheTwoFramesAndNoDifferencePictureOfNothing) {
+  ImageSpec s;
+  s.capture = "initial";
+  const cv::Mat ref = frame_with_rect(kSize, {50, 50, 40, 40});
   const CriterionResult r = run(s, ref, ref.clone());
   EXPECT_EQ(r.status, Status::passed);
   EXPECT_EQ(r.points, 4);
-  ASSERT_EQ(r.evidence.size(), 4u);
-  EXPECT_EQ(r.evidence[0].role, "reference");
-  EXPECT_EQ(r.evidence[2].role, "diff");
-  EXPECT_EQ(r.evidence[3].role, "strip");
   EXPECT_EQ(r.figures["status"], "identical");
+  EXPECT_EQ(roles(r), (std::vector<std::string>{"reference", "submission"}));
+  // Asked for everything, the identical pair's difference picture and strip are made too.
+  EXPECT_EQ(roles(run(s, ref, ref.clone(), /*all_evidence=*/true)),
+            (std::vector<std::string>{"reference", "submission", "diff", "strip"}));
 }
 
 TEST(ImageCriterionTest, WithoutACurveAMismatchGetsNothing) {

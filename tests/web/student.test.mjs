@@ -84,7 +84,9 @@ test('a student submits the reference solution, watches it progress and sees ful
   // The image criterion: reference and the student's frame side by side, and the flip.
   const initial = page.locator('.criterion[data-criterion="initial"]');
   await initial.locator('figure img[src^="blob:"]').nth(1).waitFor();
-  assert.deepEqual(await initial.locator('.figs figcaption').allTextContents(), ['așteptat (referința)', 'al tău', 'diferențe'], 'the reference, the student\'s frame and the difference picture');
+  assert.deepEqual(await initial.locator('.figs figcaption').allTextContents(), ['așteptat (referința)', 'al tău'], 'the reference and the student\'s frame');
+  // The reference's own program draws the reference's pixels: no difference picture, said so.
+  await initial.getByText('Identic cu referința, pixel cu pixel').waitFor();
   await initial.getByRole('slider').fill('0');
   await initial.getByRole('button', { name: 'Arată doar referința' }).click();
   await initial.getByText('Se vede referința.').waitFor();

@@ -136,6 +136,7 @@ export const S = {
   'ev.reference': ['așteptat (referința)', 'expected (reference)'],
   'ev.submission': ['al tău', 'yours'],
   'ev.diff': ['diferențe', 'differences'],
+  'ev.identical': ['Identic cu referința, pixel cu pixel: nicio diferență de arătat.', 'Identical to the reference, pixel for pixel: no difference to show.'],
   'ev.from': ['înainte', 'before'],
   'ev.to': ['după', 'after'],
   'ev.strip': ['alăturate', 'side by side'],

@@ -93,6 +93,8 @@ function evidence(c, frameOf) {
   if (urls.reference && urls.submission) parts.push(flipper(c, urls, size));
   parts.push(h('div', { class: 'figs' }, roles.filter((r) => r !== 'strip').map((r) =>
     figure(urls[r], t(`ev.${r}`), { width: size.width, height: size.height }))));
+  // An identical pair has no difference picture (nothing differs): said instead of shown.
+  if (!urls.diff && (c.figures || {}).status === 'identical') parts.push(h('p', { class: 'hint identical' }, t('ev.identical')));
   if (urls.strip) parts.push(scroller('strip', t('ev.strip'), {}, figure(urls.strip, t('ev.strip'))));
   return parts;
 }
