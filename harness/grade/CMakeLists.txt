@@ -16,6 +16,7 @@ add_library(glgrade_grade STATIC
   grade.cpp
   output.cpp
   references.cpp
+  kept_references.cpp
   pipeline.cpp
   stopped_start.cpp
   check.cpp

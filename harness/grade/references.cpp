@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "harness/grade/digest.h"
+#include "harness/grade/kept_references.h"
 
 namespace glgrade::grade {
 namespace fs = std::filesystem;
@@ -164,7 +165,8 @@ Runs reference_runs(const Rubric& r, const Environment& env, bool fresh) {
     std::optional<ScenarioRun> kept;
     if (!fresh && fs::is_regular_file(dir + "/run.json", ec)) {
       try {
-        kept = load_run(dir, json::parse(read_small(dir + "/run.json")));
+        kept = kept_references().get(
+            dir, [&] { return load_run(dir, json::parse(read_small(dir + "/run.json"))); });
       } catch (const std::exception&) {
         // A damaged entry is made again below.
       }

@@ -12,6 +12,7 @@ add_executable(grade_tests
   cpu_limit_test.cpp
   stopped_start_test.cpp
   load_run_test.cpp
+  kept_references_test.cpp
   fixtures.cpp
 )
 target_link_libraries(grade_tests PRIVATE glgrade_grade GTest::gtest_main)
