@@ -98,6 +98,19 @@ cv::Mat kept_frame(const std::vector<run::Frame>* pixels, const std::string& nam
   return {};
 }
 
+// The reference's frames as PNG files, by their pixels: a submission's frame that equals one is
+// linked from there rather than encoded again (a correct program's frames mostly are).
+run::KnownPngs known_pngs(const ScenarioRun& reference) {
+  run::KnownPngs out;
+  for (const json& c : reference.run.value("captures", json::array())) {
+    auto f = reference.frame_files.find(c.value("name", ""));
+    if (f == reference.frame_files.end() || !c.contains("sha256")) continue;
+    out[run::frame_key(c.value("width", 0), c.value("height", 0), c.value("sha256", ""))] =
+        f->second;
+  }
+  return out;
+}
+
 }  // namespace
 
 ScenarioRun load_run(const std::string& dir, json run_json, const std::vector<run::Frame>* pixels) {
@@ -147,6 +160,7 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
     if (!given.count(fs::path(a).filename().string())) all.push_back(a);
   run::SharedBuild shared_build;  // one gcc build for every scenario (run/shared_build.h)
   std::vector<std::vector<run::Frame>> pixels(r.scenarios.size());  // each run's, until loaded
+  std::vector<run::KnownPngs> known(r.scenarios.size());
   std::vector<run::Options> options(r.scenarios.size());
   for (size_t i = 0; i < r.scenarios.size(); ++i) {
     const Scenario& s = r.scenarios[i];
@@ -161,6 +175,8 @@ Runs run_scenarios(const Rubric& r, const std::vector<std::string>& files,
       const json& ref = reference->scenarios[i].run;
       const double cpu = ref.contains("run") ? ref["run"].value("cpu_seconds", 0.0) : 0.0;
       o.limits.run.cpu_seconds = scenario_cpu_limit(cpu, env.limits.run.cpu_seconds);
+      known[i] = known_pngs(reference->scenarios[i]);
+      o.known_pngs = &known[i];
     }
     o.pool = env.pool;
     o.install = env.install;

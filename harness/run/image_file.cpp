@@ -1,6 +1,9 @@
 #include "image_file.h"
 
 #include <openssl/evp.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 #include "harness/compare/image_io.h"
 
@@ -30,6 +33,26 @@ std::string sha256_hex(const std::vector<uint8_t>& bytes) {
     s += hex[md[i] & 15];
   }
   return s;
+}
+
+std::string frame_key(int w, int h, const std::string& sha256) {
+  return std::to_string(w) + "x" + std::to_string(h) + ":" + sha256;
+}
+
+std::string keep_png(const std::string& path, int w, int h, const std::vector<uint8_t>& rgba,
+                     const std::string& sha256, const KnownPngs* known) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  ::unlink(path.c_str());  // a link left there must not be written through (a folder stays)
+  if (known) {
+    if (auto it = known->find(frame_key(w, h, sha256)); it != known->end()) {
+      fs::create_hard_link(it->second, path, ec);
+      if (!ec) return "";
+      if (fs::copy_file(it->second, path, fs::copy_options::overwrite_existing, ec)) return "";
+      fs::remove(path, ec);  // gone meanwhile, or half copied: encoded after all
+    }
+  }
+  return write_png(path, w, h, rgba);
 }
 
 }  // namespace glgrade::run

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -15,5 +16,15 @@ std::string write_png(const std::string& path, int width, int height,
 // SHA-256 of the raw pixels, lower-case hex: equal frames have equal digests whatever the PNG
 // encoder did.
 std::string sha256_hex(const std::vector<uint8_t>& bytes);
+
+// Frames already on disk as PNG (for a grade, the reference's), by frame_key.
+using KnownPngs = std::map<std::string, std::string>;
+std::string frame_key(int width, int height, const std::string& sha256);
+
+// write_png, unless `known` has a PNG of the same pixels: that file is then linked (or copied)
+// into place instead of encoding them again. `path` is replaced, never written through.
+std::string keep_png(const std::string& path, int width, int height,
+                     const std::vector<uint8_t>& rgba, const std::string& sha256,
+                     const KnownPngs* known);
 
 }  // namespace glgrade::run

@@ -53,11 +53,13 @@ std::string verdict_of(const sandbox::Result& r, const Results& res, std::string
   return "ok";
 }
 
-json captures_json(const Results& res, const std::string& out_dir, json* errors) {
+json captures_json(const Results& res, const std::string& out_dir, const KnownPngs* known,
+                   json* errors) {
   json caps = json::array();
   for (const Frame& f : res.frames) {
     std::string file = f.name + ".png";
-    std::string err = write_png(out_dir + "/" + file, f.width, f.height, f.rgba);
+    const std::string sha = sha256_hex(f.rgba);
+    std::string err = keep_png(out_dir + "/" + file, f.width, f.height, f.rgba, sha, known);
     if (!err.empty()) errors->push_back("writing " + file + ": " + err);
     caps.push_back({{"name", f.name},
                     {"file", file},
@@ -66,7 +68,7 @@ json captures_json(const Results& res, const std::string& out_dir, json* errors)
                     {"virtual_ms", f.virtual_ms},
                     {"presented_ms", f.presented_ms},
                     {"frame", f.frame},
-                    {"sha256", sha256_hex(f.rgba)},
+                    {"sha256", sha},
                     {"state", f.state},
                     {"trace", f.trace}});
   }
@@ -101,10 +103,10 @@ json step_json(const sandbox::Result& r) {
 }
 
 double report_run(json& j, const sandbox::Result& r, const Results& res,
-                  const std::string& out_dir) {
+                  const std::string& out_dir, const KnownPngs* known) {
   const auto tw = std::chrono::steady_clock::now();
   json errors = json::array();
-  j["captures"] = captures_json(res, out_dir, &errors);
+  j["captures"] = captures_json(res, out_dir, known, &errors);
   const double writing_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tw).count();
   std::string detail;

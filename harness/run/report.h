@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "image_file.h"
 #include "results.h"
 #include "sandbox/sandbox.h"
 
@@ -13,9 +14,9 @@ namespace glgrade::run {
 
 nlohmann::json step_json(const sandbox::Result& r);
 
-// Adds the run's fields to `j` and writes OUT/NAME.png per capture; returns the milliseconds
-// spent writing them.
+// Adds the run's fields to `j` and writes OUT/NAME.png per capture (keep_png: a frame among
+// `known` is linked from there); returns the milliseconds spent writing them.
 double report_run(nlohmann::json& j, const sandbox::Result& r, const Results& res,
-                  const std::string& out_dir);
+                  const std::string& out_dir, const KnownPngs* known = nullptr);
 
 }  // namespace glgrade::run

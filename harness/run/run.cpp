@@ -74,7 +74,7 @@ json compile_failure(json j, const build::Outcome& b, double compile_ms, double 
 json finish(json j, const sandbox::Result& r, const Results& res, const Options& o,
             double staging_ms, double compile_ms, double run_ms,
             std::chrono::steady_clock::time_point t0) {
-  const double writing_ms = report_run(j, r, res, o.out_dir);
+  const double writing_ms = report_run(j, r, res, o.out_dir, o.known_pngs);
   if (o.frames) *o.frames = res.frames;
   json timing = {{"staging_ms", staging_ms},
                  {"compile_ms", compile_ms},

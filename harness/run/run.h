@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "build/compile.h"
+#include "image_file.h"
 #include "sandbox/sandbox.h"
 #include "script/script.h"
 
@@ -53,6 +54,9 @@ struct Options {
   // Given, it gets the captured frames' pixels as they were written to out_dir (a run of a
   // program; a scene's are not kept): the grade compares them without decoding its own PNGs.
   std::vector<Frame>* frames = nullptr;
+  // PNGs of frames already on disk (a grade's: the reference's frames of the same scenario): a
+  // capture with the same pixels is linked from there instead of encoded (image_file.h).
+  const KnownPngs* known_pngs = nullptr;
 };
 
 // Bad input (a missing file, a forbidden name): nothing was run.

@@ -13,6 +13,7 @@ add_executable(grade_tests
   stopped_start_test.cpp
   load_run_test.cpp
   kept_references_test.cpp
+  known_pngs_test.cpp
   fixtures.cpp
 )
 target_link_libraries(grade_tests PRIVATE glgrade_grade GTest::gtest_main)
