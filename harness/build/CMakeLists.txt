@@ -68,6 +68,16 @@ add_custom_command(
   DEPENDS ${GLGRADE_WRAP_RSP} glgrade_wrap_rsp
   COMMENT "Collecting the --wrap list")
 
+# tcc has no precompiled headers: the prefix flattened once (flatten_prefix.py says why).
+find_program(GLGRADE_TCC tcc REQUIRED)
+add_custom_command(
+  OUTPUT ${rt_dir}/tcc/glgrade_prefix.h
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${rt_dir}/tcc
+  COMMAND ${GLGRADE_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/flatten_prefix.py ${GLGRADE_TCC}
+          ${GLGRADE_INCLUDE_DIR} ${prefix} ${rt_dir}/tcc/glgrade_prefix.h
+  DEPENDS ${student_headers} ${CMAKE_CURRENT_SOURCE_DIR}/flatten_prefix.py
+  COMMENT "Flattening the student prefix header for tcc")
+
 add_custom_target(glgrade_toolchain ALL
   DEPENDS ${pch_dir}/glgrade_prefix.h.gch/c ${pch_dir}/glgrade_prefix.h.gch/c++ ${rt_dir}/wrap.rsp
-          glgrade_runtime glgrade-runner)
+          ${rt_dir}/tcc/glgrade_prefix.h glgrade_runtime glgrade-runner)

@@ -34,11 +34,16 @@ struct TccRequest {
   std::vector<std::string> include_dirs;
   std::string wrap_list;             // the ld response file of --wrap=NAME lines (runtime/wrap.rsp)
   std::vector<std::string> renames;  // the submission's own names to rename (build/renames.h)
+  std::string prefix;                // tcc_prefix_of: the prefix header tcc includes
 };
+
+// The flattened prefix header beside the runner (runtime/tcc/glgrade_prefix.h, made by
+// build/flatten_prefix.py), or "" when it is not there: tcc then includes <glgrade_prefix.h>.
+std::string tcc_prefix_of(const char* runner_path);
 
 // A pooled runner compiles the prefix header once while it waits: the first compile in a
 // process pays for tcc's own pages and the headers' (~13 ms against ~5 ms after).
-void warm_up_tcc(const std::vector<std::string>& include_dirs);
+void warm_up_tcc(const std::vector<std::string>& include_dirs, const std::string& prefix);
 
 // Compiles and relocates in memory. Symbols the wrap list names resolve to the runtime's
 // __wrap_NAME, as ld --wrap makes them for the gcc build, unless the program defines them.

@@ -1,5 +1,6 @@
 #include <dlfcn.h>
 #include <libtcc.h>
+#include <unistd.h>
 
 #include <sstream>
 
@@ -56,15 +57,31 @@ std::vector<std::string> wrapped_names(const std::string& path) {
   return names;
 }
 
+// What comes first in every unit, as gcc's -include does.
+std::string include_prefix(const std::string& prefix) {
+  return prefix.empty() ? "#include <glgrade_prefix.h>\n" : "#include \"" + prefix + "\"\n";
+}
+
 }  // namespace
 
-void warm_up_tcc(const std::vector<std::string>& include_dirs) {
+std::string tcc_prefix_of(const char* runner_path) {
+  std::string dir = runner_path ? runner_path : "";
+  const size_t slash = dir.rfind('/');
+  dir = slash == std::string::npos ? "." : dir.substr(0, slash);
+  const std::string path = dir + "/tcc/glgrade_prefix.h";
+  // Quoted in an #include: a folder name that would end the string is not taken.
+  if (path.find_first_of("\"\\\n") != std::string::npos || ::access(path.c_str(), R_OK) != 0)
+    return "";
+  return path;
+}
+
+void warm_up_tcc(const std::vector<std::string>& include_dirs, const std::string& prefix) {
   TCCState* s = tcc_new();
   tcc_set_error_func(s, nullptr, [](void*, const char*) {});
   tcc_set_output_type(s, TCC_OUTPUT_MEMORY);
   tcc_set_options(s, "-w");
   for (const std::string& d : include_dirs) tcc_add_include_path(s, d.c_str());
-  tcc_compile_string(s, "#include <glgrade_prefix.h>\n");
+  tcc_compile_string(s, include_prefix(prefix).c_str());
   tcc_delete(s);
 }
 
@@ -103,7 +120,7 @@ Loaded compile_with_tcc(const TccRequest& r) {
     }
     // The prefix is included first, as gcc's -include does; #line keeps the student's names
     // and numbers in diagnostics.
-    std::string unit = "#include <glgrade_prefix.h>\n" + renames + "#line 1 \"" + src + "\"\n" +
+    std::string unit = include_prefix(r.prefix) + renames + "#line 1 \"" + src + "\"\n" +
                        without_pragma_comment_lib(std::move(text));
     if (tcc_compile_string(s, unit.c_str()) < 0) {
       l.error = diag.text;

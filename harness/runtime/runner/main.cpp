@@ -130,10 +130,10 @@ bool load_script(const Args& a) {
   }
 }
 
-glgrade::runner::Loaded compile_here(const Args& a) {
+glgrade::runner::Loaded compile_here(const Args& a, const std::string& prefix) {
   alarm(kTccSeconds);  // SIGALRM ends the runner: the host sees no "compiled" and runs gcc
-  glgrade::runner::Loaded l =
-      glgrade::runner::compile_with_tcc({a.sources, a.include_dirs, a.wrap_list, a.renames});
+  glgrade::runner::Loaded l = glgrade::runner::compile_with_tcc(
+      {a.sources, a.include_dirs, a.wrap_list, a.renames, prefix});
   alarm(0);
   const double ms = phase("compile");
   if (l.ok)
@@ -159,7 +159,8 @@ int main(int argc, char** argv) {
   const bool pooled = argc == 4 && !std::strcmp(argv[2], "--include") &&
                       (!std::strcmp(argv[1], "--warm") || !std::strcmp(argv[1], "--serve"));
   const bool served = pooled && !std::strcmp(argv[1], "--serve");
-  if (pooled) glgrade::runner::warm_up_tcc({argv[3]});
+  const std::string tcc_prefix = glgrade::runner::tcc_prefix_of(argv[0]);
+  if (pooled) glgrade::runner::warm_up_tcc({argv[3]}, tcc_prefix);
   std::string line;
   if (served) {
     line = glgrade::serve_runs();
@@ -175,7 +176,7 @@ int main(int argc, char** argv) {
   if (!load_script(args)) return 70;
   glgrade::runner::Loaded loaded;
   if (args.tcc) {
-    loaded = compile_here(args);
+    loaded = compile_here(args, tcc_prefix);
   } else {
     loaded = glgrade::runner::load_shared_object(args.so);
     if (!loaded.ok) {
