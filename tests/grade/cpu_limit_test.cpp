@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "fixtures.h"
 #include "harness/grade/pipeline.h"
@@ -11,8 +10,6 @@
 namespace glgrade::grade {
 namespace {
 namespace fs = std::filesystem;
-using testing::RubricDir;
-using testing::rubric_json;
 
 TEST(ScenarioCpuLimit, TenTimesTheReferenceBetweenTheFloorAndTheCeiling) {
   EXPECT_DOUBLE_EQ(scenario_cpu_limit(0.30, 5), 3.0);
@@ -25,25 +22,18 @@ TEST(ScenarioCpuLimit, TenTimesTheReferenceBetweenTheFloorAndTheCeiling) {
 }
 
 TEST(ScenarioCpuLimit, EachScenarioOfASubmissionGetsItsReferencesLimit) {
-  RubricDir dir;
-  const Rubric r = dir.load(
-      "lab02/app1", rubric_json("lab02/app1", "initial", R"([{"id": "runs", "kind": "runs",
-        "points": 1, "title": {"ro": "a", "en": "b"}}])", 1));
-  const std::string sub = dir.root() + "/patrat.c";
-  std::ofstream(sub) << "int main(void) { return 0; }\n";
-  Environment env;
-  env.cache_dir = dir.root() + "/cache";
+  testing::StandInGrade g;
   std::vector<double> limits;
-  env.run_program = [&](const run::Options& o) {
+  g.env.run_program = [&](const run::Options& o) {
     limits.push_back(o.limits.run.cpu_seconds);
     fs::create_directories(o.out_dir);
     nlohmann::json j = testing::finished_run();
     j["run"] = {{"cpu_seconds", 0.35}};  // what the reference, the first run, reports
     return j;
   };
-  grade_submission(r, {sub}, dir.root() + "/out", Lang::en, env);
+  g.grade();
   ASSERT_EQ(limits.size(), 2u);
-  EXPECT_DOUBLE_EQ(limits[0], env.limits.run.cpu_seconds) << "the reference: the ceiling";
+  EXPECT_DOUBLE_EQ(limits[0], g.env.limits.run.cpu_seconds) << "the reference: the ceiling";
   EXPECT_DOUBLE_EQ(limits[1], 3.5) << "the submission: ten times the reference";
 }
 

@@ -67,4 +67,16 @@ nlohmann::json finished_run(const nlohmann::json& captures, const nlohmann::json
           {"compile", {{"ok", true}, {"diagnostics", ""}}}};
 }
 
+StandInGrade::StandInGrade()
+    : rubric(dir.load("lab02/app1", rubric_json("lab02/app1", "initial", R"([{"id": "runs",
+        "kind": "runs", "points": 1, "title": {"ro": "a", "en": "b"}}])", 1))),
+      submission(dir.root() + "/patrat.c") {
+  std::ofstream(submission) << "int main(void) { return 0; }\n";
+  env.cache_dir = dir.root() + "/cache";
+}
+
+Graded StandInGrade::grade() {
+  return grade_submission(rubric, {submission}, dir.root() + "/out", Lang::en, env);
+}
+
 }  // namespace glgrade::grade::testing

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "harness/grade/grade.h"
+#include "harness/grade/pipeline.h"
 #include "harness/grade/rubric.h"
 
 namespace glgrade::grade::testing {
@@ -37,5 +38,17 @@ cv::Mat frame_with_rect(cv::Size size, cv::Rect r, cv::Scalar rgb = {255, 0, 0})
 // run.json of a run that finished well, with these captures (each with `state` and `trace`).
 nlohmann::json finished_run(const nlohmann::json& captures = nlohmann::json::array(),
                             const nlohmann::json& trace = nlohmann::json::object());
+
+// The whole grade of a submission with env.run_program standing in for the runs (the
+// reference's first, then the submission's): lab02/app1 with one scenario capturing `initial`
+// and a runs criterion, a patrat.c, the reference cache in the folder.
+struct StandInGrade {
+  RubricDir dir;
+  Rubric rubric;
+  std::string submission;
+  Environment env;
+  StandInGrade();
+  Graded grade();  // into dir/out, in English
+};
 
 }  // namespace glgrade::grade::testing

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "fixtures.h"
 #include "harness/compare/image_io.h"
@@ -13,21 +12,12 @@ namespace glgrade::grade {
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-using testing::RubricDir;
-using testing::rubric_json;
 
 TEST(KnownPngsTest, ASubmissionsRunGetsTheReferencesFramesOfItsScenarioByTheirPixels) {
-  RubricDir dir;
-  const Rubric r = dir.load(
-      "lab02/app1", rubric_json("lab02/app1", "initial", R"([{"id": "runs", "kind": "runs",
-        "points": 1, "title": {"ro": "a", "en": "b"}}])", 1));
-  const std::string sub = dir.root() + "/patrat.c";
-  std::ofstream(sub) << "int main(void) { return 0; }\n";
-  Environment env;
-  env.cache_dir = dir.root() + "/cache";
+  testing::StandInGrade g;
   std::vector<const run::KnownPngs*> given;
   run::KnownPngs seen;
-  env.run_program = [&](const run::Options& o) {
+  g.env.run_program = [&](const run::Options& o) {
     given.push_back(o.known_pngs);
     if (o.known_pngs) seen = *o.known_pngs;
     fs::create_directories(o.out_dir);
@@ -39,7 +29,7 @@ TEST(KnownPngsTest, ASubmissionsRunGetsTheReferencesFramesOfItsScenarioByTheirPi
                                                {"height", 30},
                                                {"sha256", "ab12"}}}));
   };
-  grade_submission(r, {sub}, dir.root() + "/out", Lang::en, env);
+  g.grade();
   ASSERT_EQ(given.size(), 2u);
   EXPECT_EQ(given[0], nullptr) << "the reference's own run has nothing to link from";
   ASSERT_NE(given[1], nullptr);
@@ -48,7 +38,7 @@ TEST(KnownPngsTest, ASubmissionsRunGetsTheReferencesFramesOfItsScenarioByTheirPi
   const std::string from = seen.at(run::frame_key(40, 30, "ab12"));
   EXPECT_TRUE(fs::is_regular_file(from)) << from;
   EXPECT_EQ(fs::path(from).filename(), "initial.png");
-  EXPECT_NE(from.find(env.cache_dir), std::string::npos) << "the cache's own file: " << from;
+  EXPECT_NE(from.find(g.env.cache_dir), std::string::npos) << "the cache's own file: " << from;
 }
 
 }  // namespace
