@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "harness/compare/image_io.h"
+#include "run/image_file.h"
 
 namespace glgrade::grade {
 namespace fs = std::filesystem;
@@ -24,8 +25,8 @@ ojson both(const Text& t) { return {{"ro", t.ro}, {"en", t.en}}; }
 void place(const std::string& from, const std::string& to) {
   std::error_code ec;
   fs::remove(to, ec);
-  fs::create_hard_link(from, to, ec);
-  if (ec) fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+  if (std::error_code e = run::link_or_copy(from, to))
+    throw fs::filesystem_error("cannot place evidence", from, to, e);
 }
 
 void write_text(const std::string& path, const std::string& text) {

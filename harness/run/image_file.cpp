@@ -39,18 +39,24 @@ std::string frame_key(int w, int h, const std::string& sha256) {
   return std::to_string(w) + "x" + std::to_string(h) + ":" + sha256;
 }
 
-std::string keep_png(const std::string& path, int w, int h, const std::vector<uint8_t>& rgba,
-                     const std::string& sha256, const KnownPngs* known) {
+std::error_code link_or_copy(const std::string& from, const std::string& to) {
   namespace fs = std::filesystem;
   std::error_code ec;
+  fs::create_hard_link(from, to, ec);
+  if (!ec) return ec;
+  if (fs::copy_file(from, to, ec)) return ec;
+  std::error_code ignored;
+  fs::remove(to, ignored);  // half copied
+  return ec;
+}
+
+std::string keep_png(const std::string& path, int w, int h, const std::vector<uint8_t>& rgba,
+                     const std::string& sha256, const KnownPngs* known) {
   ::unlink(path.c_str());  // a link left there must not be written through (a folder stays)
   if (known) {
-    if (auto it = known->find(frame_key(w, h, sha256)); it != known->end()) {
-      fs::create_hard_link(it->second, path, ec);
-      if (!ec) return "";
-      if (fs::copy_file(it->second, path, fs::copy_options::overwrite_existing, ec)) return "";
-      fs::remove(path, ec);  // gone meanwhile, or half copied: encoded after all
-    }
+    // A known file gone meanwhile is encoded after all.
+    if (auto it = known->find(frame_key(w, h, sha256)); it != known->end())
+      if (!link_or_copy(it->second, path)) return "";
   }
   return write_png(path, w, h, rgba);
 }

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace glgrade::run {
@@ -20,6 +21,10 @@ std::string sha256_hex(const std::vector<uint8_t>& bytes);
 // Frames already on disk as PNG (for a grade, the reference's), by frame_key.
 using KnownPngs = std::map<std::string, std::string>;
 std::string frame_key(int width, int height, const std::string& sha256);
+
+// `from` put at `to`, where nothing is: a hard link, or a copy across file systems. A copy that
+// fails leaves nothing at `to`.
+std::error_code link_or_copy(const std::string& from, const std::string& to);
 
 // write_png, unless `known` has a PNG of the same pixels: that file is then linked (or copied)
 // into place instead of encoding them again. `path` is replaced, never written through.
