@@ -61,6 +61,22 @@ std::string bmp24(int w, int h, const std::string& rows) {
   return bmp + rows;
 }
 
+ScratchDir::ScratchDir(const std::string& name) {
+  std::string tmpl =
+      (std::filesystem::temp_directory_path() / ("glgrade-" + name + "-XXXXXX")).string();
+  path = ::mkdtemp(tmpl.data());
+}
+
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path, ec);
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 RunOut run(const Program& p) {
   char tmpl[] = "/tmp/glgrade-test-XXXXXX";
   std::string dir = ::mkdtemp(tmpl);

@@ -12,6 +12,18 @@
 
 namespace glgrade::testing {
 
+// A fresh folder under the system's temporary one (glgrade-NAME-XXXXXX), removed at destruction.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& name);
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::string path;
+};
+
+// A file's bytes ("" when it cannot be read).
+std::string read_bytes(const std::string& path);
+
 struct Png {
   int width = 0, height = 0;
   std::vector<unsigned char> rgba;

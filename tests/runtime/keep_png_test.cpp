@@ -3,11 +3,11 @@
 // replaced, never written through.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "harness.h"
 #include "harness/compare/image_io.h"
 #include "run/image_file.h"
 
@@ -15,19 +15,11 @@ namespace glgrade::run {
 namespace {
 namespace fs = std::filesystem;
 
-struct Dir {
-  Dir() {
-    std::string tmpl = (fs::temp_directory_path() / "glgrade-keep-png-XXXXXX").string();
-    path = ::mkdtemp(tmpl.data());
-  }
-  ~Dir() { fs::remove_all(path); }
-  std::string path;
-};
+using testing::read_bytes;
 
-std::string read(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+struct Dir : testing::ScratchDir {
+  Dir() : ScratchDir("keep-png") {}
+};
 
 void write(const std::string& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;
@@ -51,7 +43,7 @@ TEST(KeepPng, AFrameWithAKnownPngsPixelsIsLinkedFromItNotEncoded) {
   write(d.path + "/known.png", "the reference's file");  // what was linked shows in the bytes
   const KnownPngs known = {{frame_key(3, 2, sha), d.path + "/known.png"}};
   EXPECT_EQ(keep_png(d.path + "/out.png", 3, 2, px, sha, &known), "");
-  EXPECT_EQ(read(d.path + "/out.png"), "the reference's file");
+  EXPECT_EQ(read_bytes(d.path + "/out.png"), "the reference's file");
   EXPECT_EQ(inode(d.path + "/out.png"), inode(d.path + "/known.png"));
 }
 
@@ -86,7 +78,7 @@ TEST(KeepPng, ALinkLeftAtThePathIsReplacedAndItsFileLeftAsItWas) {
   fs::create_hard_link(d.path + "/cache.png", d.path + "/out.png");
   const std::vector<uint8_t> px = pixels(3, 2, 40);
   ASSERT_EQ(keep_png(d.path + "/out.png", 3, 2, px, sha256_hex(px), nullptr), "");
-  EXPECT_EQ(read(d.path + "/cache.png"), "a cached reference frame");
+  EXPECT_EQ(read_bytes(d.path + "/cache.png"), "a cached reference frame");
   EXPECT_NE(inode(d.path + "/out.png"), inode(d.path + "/cache.png"));
   EXPECT_EQ(compare::load_rgba8(d.path + "/out.png").cols, 3);
 }

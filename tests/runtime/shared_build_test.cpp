@@ -1,31 +1,22 @@
 // The grade's one gcc build (run/shared_build.h): kept only when the build folder holds one
 // plain file, placed only as a new file of the next run's own.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "harness.h"
 #include "run/shared_build.h"
 
 namespace glgrade::run {
 namespace {
 namespace fs = std::filesystem;
 
-struct WorkDir {
-  WorkDir() {
-    std::string tmpl = (fs::temp_directory_path() / "glgrade-shared-build-XXXXXX").string();
-    path = ::mkdtemp(tmpl.data());
-    fs::create_directories(path + "/build");
-  }
-  ~WorkDir() { fs::remove_all(path); }
-  std::string path;
-};
+using testing::read_bytes;
 
-std::string read(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+struct WorkDir : testing::ScratchDir {
+  WorkDir() : ScratchDir("shared-build") { fs::create_directories(path + "/build"); }
+};
 
 const nlohmann::json kCompile = {{"ok", true},
                                  {"compiler", "gcc"},
@@ -39,7 +30,7 @@ TEST(SharedBuild, ABuiltObjectIsPlacedInTheNextRunsFolderWithItsCompileNotItsSte
   keep_build(shared, first.path, kCompile);
   const std::optional<nlohmann::json> c = place_build(shared, next.path);
   ASSERT_TRUE(c);
-  EXPECT_EQ(read(next.path + "/build/student.so"), std::string("\x7f" "ELF\0so", 7));
+  EXPECT_EQ(read_bytes(next.path + "/build/student.so"), std::string("\x7f" "ELF\0so", 7));
   EXPECT_EQ((*c)["reused"], true);
   EXPECT_EQ((*c)["not_tcc"], "robot.cpp is C++");
   EXPECT_FALSE(c->contains("step"));
@@ -66,7 +57,7 @@ TEST(SharedBuild, APlacedObjectNeverGoesThroughWhatIsAlreadyThere) {
   std::ofstream(next.path + "/elsewhere") << "kept";
   fs::create_symlink(next.path + "/elsewhere", next.path + "/build/student.so");
   EXPECT_FALSE(place_build(shared, next.path));
-  EXPECT_EQ(read(next.path + "/elsewhere"), "kept");
+  EXPECT_EQ(read_bytes(next.path + "/elsewhere"), "kept");
 }
 
 }  // namespace
