@@ -21,6 +21,7 @@
 #include <string>
 
 #include "box_server.h"
+#include "mesa_cache.h"
 
 namespace glgrade {
 namespace {
@@ -199,6 +200,13 @@ std::string serve_runs() {
   // child's context 26.6 -> 25.2 and 23.7 ms (medians of two bursts), their CPU 70.9 -> 68.6, 66.6.
   malloc_trim(0);
   initialise_llvm_target();
+  // What the server opened before serving (Mesa's shader databases, made safe to share by
+  // share_mesa_with_children) each child keeps at the same numbers: Mesa reads them by number,
+  // and a closed one would be the next file the program opens.
+  static int kept[64];
+  size_t n_kept = 0;
+  for (const int fd : open_descriptors(kStatusFd + 1))
+    if (n_kept < sizeof kept / sizeof kept[0]) kept[n_kept++] = fd;
   for (;;) {
     const size_t len = read_request(0);
     if (len == 0) std::exit(0);  // the host closed the box's requests
@@ -215,7 +223,14 @@ std::string serve_runs() {
       ::prctl(PR_SET_CHILD_SUBREAPER, 0);
       const int null = ::open("/dev/null", O_RDONLY);
       if (null < 0 || ::dup2(null, 0) < 0) std::_Exit(70);
-      ::syscall(SYS_close_range, 4u, ~0u, 0);  // the status channel, and null
+      // The status channel, null, everything else but what the server kept.
+      unsigned from = kStatusFd;
+      for (size_t i = 0; i < n_kept; ++i) {
+        const unsigned fd = static_cast<unsigned>(kept[i]);
+        if (fd > from) ::syscall(SYS_close_range, from, fd - 1, 0);
+        from = fd + 1;
+      }
+      ::syscall(SYS_close_range, from, ~0u, 0);
       return std::string(g_request, len);
     }
     explicit_bzero(g_request, len);

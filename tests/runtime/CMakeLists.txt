@@ -5,7 +5,7 @@ add_executable(runtime_tests harness.cpp runtime_semantics_test.cpp headers_test
                concurrent_runs_test.cpp shader_cache_test.cpp
                huge_pages_test.cpp work_dir_test.cpp
                served_test.cpp shared_build_test.cpp clear_test.cpp keep_png_test.cpp
-               tcc_prefix_test.cpp)
+               tcc_prefix_test.cpp shared_context_test.cpp)
 target_include_directories(runtime_tests PRIVATE ${CMAKE_SOURCE_DIR}/harness ${CMAKE_SOURCE_DIR})
 target_link_libraries(runtime_tests PRIVATE glgrade_run glgrade_build glgrade_script glgrade_compare
                       PkgConfig::OIIO_TEST GTest::gtest_main)

@@ -162,12 +162,24 @@ int main(int argc, char** argv) {
   const std::string tcc_prefix = glgrade::runner::tcc_prefix_of(argv[0]);
   if (pooled) glgrade::runner::warm_up_tcc({argv[3]}, tcc_prefix);
   std::string line;
+  // Everything that does not depend on the program. A served box's server makes the context
+  // its children start from (common/mesa_cache.h); a box that writes the shader cache, whose
+  // writer no child may share, leaves it to each child.
+  const bool shared_context = served && !std::getenv("GLGRADE_SHADER_CACHE_WRITE");
+  if (shared_context) {
+    rt::warm_up();
+    std::string why;
+    if (!glgrade::share_mesa_with_children(&why)) {
+      std::fprintf(stderr, "glgrade-runner --serve: cannot share its context: %s\n", why.c_str());
+      return 70;
+    }
+  }
   if (served) {
     line = glgrade::serve_runs();
     g_mark = real_ms();
+    if (shared_context) glgrade::adopt_mesa_after_fork();
   }
-  // Everything that does not depend on the program.
-  rt::warm_up();
+  if (!shared_context) rt::warm_up();
   phase("warm_up");
   if (!served) line = read_control_line();
   Args args;
