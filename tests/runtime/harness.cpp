@@ -1,6 +1,7 @@
 #include "harness.h"
 
 #include <OpenImageIO/imageio.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <fstream>
 
 #include "run/run.h"
+#include "run/shader_db.h"
 
 namespace glgrade::testing {
 namespace fs = std::filesystem;
@@ -70,6 +72,11 @@ ScratchDir::ScratchDir(const std::string& name) {
 ScratchDir::~ScratchDir() {
   std::error_code ec;
   std::filesystem::remove_all(path, ec);
+}
+
+ShaderDbDir::ShaderDbDir(const std::string& name) : ScratchDir(name) {
+  ::chmod(path.c_str(), 0755);
+  db = run::shader_db_folder(path, &why);
 }
 
 std::string read_bytes(const std::string& path) {

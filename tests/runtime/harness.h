@@ -21,6 +21,13 @@ struct ScratchDir {
   std::string path;
 };
 
+// A scratch folder that the slots may search, holding a shader database folder
+// (run::shader_db_folder): `db`, or "" with `why`.
+struct ShaderDbDir : ScratchDir {
+  explicit ShaderDbDir(const std::string& name);
+  std::string db, why;
+};
+
 // A file's bytes ("" when it cannot be read).
 std::string read_bytes(const std::string& path);
 

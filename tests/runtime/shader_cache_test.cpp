@@ -77,15 +77,7 @@ long db_bytes(const std::string& dir) {
 
 class ShaderCacheTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() / ("glgrade-shaders-" + std::to_string(::getpid()));
-    fs::create_directories(root_);
-    ::chmod(root_.c_str(), 0755);
-    std::string why;
-    db_ = run::shader_db_folder(root_.string(), &why);
-    ASSERT_FALSE(db_.empty()) << why;
-  }
-  void TearDown() override { fs::remove_all(root_); }
+  void SetUp() override { ASSERT_FALSE(db_.empty()) << dir_.why; }
 
   RunOut run_with(Mode mode, bool blend, run::RunnerPool* pool = nullptr) {
     Program p{{{"patrat.c", program(blend)}}, nullptr, true};
@@ -96,8 +88,8 @@ class ShaderCacheTest : public ::testing::Test {
     return r;
   }
 
-  fs::path root_;
-  std::string db_;
+  ShaderDbDir dir_{"shaders"};
+  const std::string& db_ = dir_.db;
 };
 
 TEST_F(ShaderCacheTest, AReferencesShadersAreFoundByTheNextRunWithTheSameFrames) {

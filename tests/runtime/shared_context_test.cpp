@@ -1,21 +1,16 @@
-// A served box's server makes the OSMesa contexts its children start from, with the shader
+// A served box's server makes the OSMesa context its children start from, with the shader
 // cache read from a database (common/mesa_cache.h, docs/sandbox.md "Served boxes"). What the
 // children inherit must neither hang them (Mesa's cache writer thread is not in a child), nor
 // carry anything from one child to the next (the cache's writable database and mappings), nor
 // change a frame.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-
-#include <filesystem>
 
 #include "harness.h"
 #include "run/pool.h"
-#include "run/shader_db.h"
 #include "sandbox/shader_cache.h"
 
 namespace glgrade::testing {
 namespace {
-namespace fs = std::filesystem;
 using Mode = sandbox::ShaderCache::Mode;
 
 // Four states no reference drew: each a shader variant the child compiles and hands to Mesa's
@@ -41,12 +36,7 @@ std::string many_states_program(const std::string& mode) {
 class SharedContextTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("glgrade-shared-ctx-" + std::to_string(::getpid()));
-    fs::create_directories(root_);
-    ::chmod(root_.c_str(), 0755);
-    std::string why;
-    db_ = run::shader_db_folder(root_.string(), &why);
-    ASSERT_FALSE(db_.empty()) << why;
+    ASSERT_FALSE(db_.empty()) << dir_.why;
     // A reference's run writes the database every served child then reads.
     Program ref{{{"patrat.c", red_square_program()}}, nullptr, true};
     ref.shader_cache = {Mode::write, db_};
@@ -59,10 +49,7 @@ class SharedContextTest : public ::testing::Test {
                                               sandbox::ShaderCache{Mode::read, db_},
                                               run::Serving::served);
   }
-  void TearDown() override {
-    pool_.reset();
-    fs::remove_all(root_);
-  }
+  void TearDown() override { pool_.reset(); }
 
   RunOut served(const std::string& source) {
     pool_->refill();
@@ -77,8 +64,8 @@ class SharedContextTest : public ::testing::Test {
     return run(Program{{{"patrat.c", source}}, nullptr, true});
   }
 
-  fs::path root_;
-  std::string db_;
+  ShaderDbDir dir_{"shared-ctx"};
+  const std::string& db_ = dir_.db;
   std::unique_ptr<run::RunnerPool> pool_;
 };
 
