@@ -16,6 +16,10 @@ build=${3:-$root/build}
 bench=$build/bench/server/bench_server
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# mktemp's 0700 would keep the slots' UIDs out of the cache folder below it, and serve would then
+# run without the shader database ("no shader cache": every run compiles its shaders), which is
+# not the default configuration this measures.
+chmod 0755 "$tmp"
 export GLGRADE_POOL_SOCKET=${GLGRADE_POOL_SOCKET:-$tmp/pool.sock}
 cache=$tmp/cache
 status=0
