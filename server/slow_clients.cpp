@@ -1,7 +1,6 @@
 #include "slow_clients.h"
 
 #include <arpa/inet.h>
-#include <dirent.h>
 #include <netinet/in.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
@@ -11,6 +10,8 @@
 #include <cstdlib>
 #include <set>
 #include <vector>
+
+#include "common/descriptors.h"
 
 namespace glgrade::server {
 
@@ -90,12 +91,12 @@ void SlowClientGuard::loop() {
     const long long now = now_ms();
     std::set<std::string> open;
     std::vector<std::pair<int, std::string>> drop;
-    DIR* d = ::opendir("/proc/self/fd");
-    if (!d) continue;
-    while (dirent* e = ::readdir(d)) {
-      const int fd = std::atoi(e->d_name);
+    // None at all (the listening socket is one): no /proc, nothing known this round.
+    const std::vector<int> fds = open_descriptors(3);
+    if (fds.empty()) continue;
+    for (const int fd : fds) {
       struct stat st;
-      if (fd <= 2 || ::fstat(fd, &st) != 0 || !S_ISSOCK(st.st_mode)) continue;
+      if (::fstat(fd, &st) != 0 || !S_ISSOCK(st.st_mode)) continue;
       const std::string peer = peer_of(fd, port_);
       if (peer.empty()) continue;
       open.insert(peer);
@@ -112,7 +113,6 @@ void SlowClientGuard::loop() {
           (p.request_ms > 0 && now - p.request_ms > body_ms_))
         drop.emplace_back(fd, peer);
     }
-    ::closedir(d);
     for (const auto& [fd, peer] : drop)
       if (peer_of(fd, port_) == peer) {  // the same connection still (the fd was not reused)
         ::shutdown(fd, SHUT_RDWR);

@@ -21,7 +21,7 @@
 #include <string>
 
 #include "box_server.h"
-#include "mesa_cache.h"
+#include "descriptors.h"
 
 namespace glgrade {
 namespace {

@@ -1,6 +1,5 @@
 #include "common/mesa_cache.h"
 
-#include <dirent.h>
 #include <fcntl.h>
 #include <pthread.h>
 #include <sys/mman.h>
@@ -8,7 +7,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -18,6 +16,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "common/descriptors.h"
 
 namespace glgrade {
 namespace {
@@ -58,22 +58,6 @@ void wait_for_mesa_cache_writes() {
     timespec ts{0, 10 * 1000 * 1000};
     ::nanosleep(&ts, nullptr);
   }
-}
-
-std::vector<int> open_descriptors(int from) {
-  std::vector<int> fds;
-  DIR* d = ::opendir("/proc/self/fd");
-  if (!d) return fds;
-  const int own = ::dirfd(d);
-  while (dirent* e = ::readdir(d)) {
-    char* end = nullptr;
-    const long fd = std::strtol(e->d_name, &end, 10);
-    if (end == e->d_name || *end || fd == own || fd < from) continue;
-    fds.push_back(static_cast<int>(fd));
-  }
-  ::closedir(d);
-  std::sort(fds.begin(), fds.end());
-  return fds;
 }
 
 namespace {

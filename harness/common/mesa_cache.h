@@ -3,7 +3,6 @@
 #pragma once
 
 #include <string>
-#include <vector>
 
 namespace glgrade {
 
@@ -32,8 +31,5 @@ void wait_for_mesa_cache_writes();
 // program's own leaves at once, since Mesa's exit handler would join the absent thread.
 bool share_mesa_with_children(std::string* why);
 void adopt_mesa_after_fork();
-
-// Descriptors at or above `from` open in this process, ascending.
-std::vector<int> open_descriptors(int from);
 
 }  // namespace glgrade
