@@ -19,6 +19,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "box_server.h"
 #include "descriptors.h"
@@ -203,10 +204,7 @@ std::string serve_runs() {
   // What the server opened before serving (Mesa's shader databases, made safe to share by
   // share_mesa_with_children) each child keeps at the same numbers: Mesa reads them by number,
   // and a closed one would be the next file the program opens.
-  static int kept[64];
-  size_t n_kept = 0;
-  for (const int fd : open_descriptors(kStatusFd + 1))
-    if (n_kept < sizeof kept / sizeof kept[0]) kept[n_kept++] = fd;
+  const std::vector<int> kept = open_descriptors(kStatusFd + 1);
   for (;;) {
     const size_t len = read_request(0);
     if (len == 0) std::exit(0);  // the host closed the box's requests
@@ -225,8 +223,8 @@ std::string serve_runs() {
       if (null < 0 || ::dup2(null, 0) < 0) std::_Exit(70);
       // The status channel, null, everything else but what the server kept.
       unsigned from = kStatusFd;
-      for (size_t i = 0; i < n_kept; ++i) {
-        const unsigned fd = static_cast<unsigned>(kept[i]);
+      for (const int k : kept) {
+        const unsigned fd = static_cast<unsigned>(k);
         if (fd > from) ::syscall(SYS_close_range, from, fd - 1, 0);
         from = fd + 1;
       }

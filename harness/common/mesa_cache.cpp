@@ -37,8 +37,12 @@ std::string thread_state(const std::string& task) {
 
 }  // namespace
 
+bool box_writes_mesa_cache() {
+  return std::getenv("GLGRADE_SHADER_CACHE_WRITE") != nullptr;
+}
+
 void wait_for_mesa_cache_writes() {
-  if (!std::getenv("GLGRADE_SHADER_CACHE_WRITE")) return;
+  if (!box_writes_mesa_cache()) return;
   std::vector<std::string> writers;
   std::error_code ec;
   for (const auto& t : std::filesystem::directory_iterator("/proc/self/task", ec)) {
@@ -148,10 +152,6 @@ pthread_cond_t* cond_of(uintptr_t word) {
 }  // namespace
 
 bool share_mesa_with_children(std::string* why) {
-  if (std::getenv("GLGRADE_SHADER_CACHE_WRITE")) {
-    *why = "a box that writes the shader cache";
-    return false;
-  }
   const char* dir = std::getenv("MESA_SHADER_CACHE_DIR");
   const std::string scratch = dir ? std::filesystem::path(dir).lexically_normal().string() : "";
   for (const int fd : open_descriptors(3)) {

@@ -13,6 +13,10 @@ namespace glgrade {
 // returns at once.
 void wait_for_mesa_cache_writes();
 
+// Whether this box writes the shader cache (GLGRADE_SHADER_CACHE_WRITE): its writer thread's
+// work must reach the database, so no forked child may share it (share_mesa_with_children).
+bool box_writes_mesa_cache();
+
 // A served box's server (box_server.h) may make its OSMesa context before serving, so that each
 // child starts from it instead of making its own (~20 ms a run). What Mesa then holds, every child
 // would inherit; these two make that safe and sound.
@@ -22,8 +26,8 @@ void wait_for_mesa_cache_writes();
 // /dev/null from then on, so a child's compiled shaders never reach a file the next child reads
 // (the read-only databases stay: nothing can write them); shared writable mappings (the cache's
 // size index) become private copies; and the condition variable Mesa's cache writer thread sleeps
-// on is noted. False, with `why`, when the process is not in a state to share: a box that writes
-// the shader cache, any other thread, a mapping it cannot copy.
+// on is noted. Never in a box that writes the cache (box_writes_mesa_cache). False, with `why`,
+// when the process is not in a state to share: any other thread, a mapping it cannot copy.
 //
 // adopt_mesa_after_fork, in each child before anything else: that writer thread is not in the
 // child, and a signal of a condition variable waits for its sleepers, so the variable is made

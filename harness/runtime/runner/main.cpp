@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   // Everything that does not depend on the program. A served box's server makes the context
   // its children start from (common/mesa_cache.h); a box that writes the shader cache, whose
   // writer no child may share, leaves it to each child.
-  const bool shared_context = served && !std::getenv("GLGRADE_SHADER_CACHE_WRITE");
+  const bool shared_context = served && !glgrade::box_writes_mesa_cache();
   if (shared_context) {
     rt::warm_up();
     std::string why;
