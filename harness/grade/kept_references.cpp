@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <iterator>
+
 namespace glgrade::grade {
 namespace {
 
@@ -34,9 +36,7 @@ ScenarioRun KeptReferences::get(const std::string& dir, const std::function<Scen
         lru_.splice(lru_.begin(), lru_, it->second);
         return it->second->run;  // the frames' pixels are shared, never written
       }
-      bytes_ -= it->second->bytes;
-      lru_.erase(it->second);
-      by_dir_.erase(it);
+      drop(it->second);
     }
   }
   ScenarioRun run = load();
@@ -47,19 +47,17 @@ ScenarioRun KeptReferences::get(const std::string& dir, const std::function<Scen
 void KeptReferences::keep(Entry e) {
   if (e.bytes > budget_) return;
   std::lock_guard<std::mutex> lock(m_);
-  if (auto it = by_dir_.find(e.dir); it != by_dir_.end()) {  // another grade read it meanwhile
-    bytes_ -= it->second->bytes;
-    lru_.erase(it->second);
-    by_dir_.erase(it);
-  }
-  while (!lru_.empty() && bytes_ + e.bytes > budget_) {
-    bytes_ -= lru_.back().bytes;
-    by_dir_.erase(lru_.back().dir);
-    lru_.pop_back();
-  }
+  if (auto it = by_dir_.find(e.dir); it != by_dir_.end()) drop(it->second);  // read meanwhile
+  while (!lru_.empty() && bytes_ + e.bytes > budget_) drop(std::prev(lru_.end()));
   bytes_ += e.bytes;
   lru_.push_front(std::move(e));
   by_dir_[lru_.front().dir] = lru_.begin();
+}
+
+void KeptReferences::drop(std::list<Entry>::iterator e) {
+  bytes_ -= e->bytes;
+  by_dir_.erase(e->dir);
+  lru_.erase(e);
 }
 
 size_t KeptReferences::bytes() const {

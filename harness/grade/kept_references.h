@@ -34,6 +34,7 @@ class KeptReferences {
     size_t bytes = 0;
   };
   void keep(Entry e);
+  void drop(std::list<Entry>::iterator e);  // with m_ held
 
   const size_t budget_;
   mutable std::mutex m_;
